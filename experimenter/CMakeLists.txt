@@ -9,7 +9,8 @@ target_link_libraries(autoexp_experimenter
   PUBLIC autoexp::recorder autoexp::learners autoexp::build_info
          yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 SQLite::SQLite3
   PRIVATE autoexp::boost_process PkgConfig::LIBGIT2 spdlog::spdlog fmt::fmt
-          mujoco::mujoco autoexp::ompl crypto)
+          mujoco::mujoco OpenSSL::Crypto)
+target_include_directories(autoexp_experimenter SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 autoexp_embed_text(autoexp_experimenter ${CMAKE_CURRENT_SOURCE_DIR}/schema.sql
   autoexp::experimenter kSupervisorSchemaSql)
 

@@ -57,8 +57,8 @@ struct TaskVariance {
   std::string name;
   std::string label;
   VarianceType type = VarianceType::kChoice;
-  std::vector<VarianceItem> items;  ///< choice types only
-  bool allow_empty = false;         ///< multiple-choice only
+  std::vector<VarianceItem> items;    ///< choice types only
+  bool allow_empty = false;           ///< multiple-choice only
   std::optional<double> mean_amount;  ///< multiple-choice only: expected number of items
   double range_lo = 0, range_hi = 0;  ///< range types only (value-range)
   Distribution distribution = Distribution::kUniform;  ///< range types only
@@ -71,23 +71,23 @@ struct TaskVariance {
 
 /// `learning:` under `campaign:` — when models are rebuilt (see the experience-loop issue).
 struct LearningSchedule {
-  int batch_episodes = 0;  ///< rebuild after every N finished episodes; 0 = never
-  std::string nightly_at;  ///< local time "HH:MM" for a nightly rebuild; empty = none
+  int batch_episodes = 0;            ///< rebuild after every N finished episodes; 0 = never
+  std::string nightly_at;            ///< local time "HH:MM" for a nightly rebuild; empty = none
   std::vector<std::string> command;  ///< learner argv; empty = `autoexp learn`
 };
 
 /// autoexp's additions under `campaign:`; each can be overridden on the command line.
 struct CampaignConfig {
-  int episodes = 10;                   ///< episodes in the campaign
-  int jobs = 1;                        ///< episodes run at once
-  std::optional<std::uint64_t> seed;   ///< campaign seed; absent = drawn once and stored
-  std::filesystem::path archive;       ///< archive file; empty = runs/<experiment>/archive.db
-  int retries = 0;                     ///< re-runs of infrastructure failures per episode
-  double grace_period_s = 5;           ///< wall seconds between SIGTERM and SIGKILL
-  double cleaner_timeout_s = 300;      ///< wall seconds a cleaner may take
-  int max_cleaner_failures = 3;        ///< consecutive cleaner failures that stop the campaign
-  int output_tail_lines = 250;         ///< output lines kept per episode attempt
-  std::string backend = "local";       ///< "local" (process pool) or "slurm"
+  int episodes = 10;                  ///< episodes in the campaign
+  int jobs = 1;                       ///< episodes run at once
+  std::optional<std::uint64_t> seed;  ///< campaign seed; absent = drawn once and stored
+  std::filesystem::path archive;      ///< archive file; empty = runs/<experiment>/archive.db
+  int retries = 0;                    ///< re-runs of infrastructure failures per episode
+  double grace_period_s = 5;          ///< wall seconds between SIGTERM and SIGKILL
+  double cleaner_timeout_s = 300;     ///< wall seconds a cleaner may take
+  int max_cleaner_failures = 3;       ///< consecutive cleaner failures that stop the campaign
+  int output_tail_lines = 250;        ///< output lines kept per episode attempt
+  std::string backend = "local";      ///< "local" (process pool) or "slurm"
   LearningSchedule learning;
 };
 

@@ -19,19 +19,26 @@ ExperimentError::ExperimentError(std::vector<std::string> problems)
 
 const char* to_string(MatchMode mode) {
   switch (mode) {
-    case MatchMode::kMatch: return "match";
-    case MatchMode::kContains: return "contains";
-    case MatchMode::kBeginsWith: return "beginswith";
+    case MatchMode::kMatch:
+      return "match";
+    case MatchMode::kContains:
+      return "contains";
+    case MatchMode::kBeginsWith:
+      return "beginswith";
   }
   return "?";
 }
 
 const char* to_string(VarianceType type) {
   switch (type) {
-    case VarianceType::kMultipleChoice: return "multiple-choice";
-    case VarianceType::kChoice: return "choice";
-    case VarianceType::kPercentageRange: return "[percentage, range]";
-    case VarianceType::kIntegerRange: return "[integer, range]";
+    case VarianceType::kMultipleChoice:
+      return "multiple-choice";
+    case VarianceType::kChoice:
+      return "choice";
+    case VarianceType::kPercentageRange:
+      return "[percentage, range]";
+    case VarianceType::kIntegerRange:
+      return "[integer, range]";
   }
   return "?";
 }
@@ -56,12 +63,15 @@ std::vector<MatchItem> parse_match_items(YamlChecker& c, const YAML::Node& list,
     item.message = c.optional_string(node, "message", "");
     if (c.require(node, "matchmode", what + " item")) {
       const std::string mode = c.scalar_string(node["matchmode"], "matchmode");
-      if (mode == "match") item.mode = MatchMode::kMatch;
-      else if (mode == "contains") item.mode = MatchMode::kContains;
-      else if (mode == "beginswith") item.mode = MatchMode::kBeginsWith;
+      if (mode == "match")
+        item.mode = MatchMode::kMatch;
+      else if (mode == "contains")
+        item.mode = MatchMode::kContains;
+      else if (mode == "beginswith")
+        item.mode = MatchMode::kBeginsWith;
       else
-        c.error(node["matchmode"], "unknown matchmode '" + mode +
-                                       "'; expected one of match, contains, beginswith");
+        c.error(node["matchmode"],
+                "unknown matchmode '" + mode + "'; expected one of match, contains, beginswith");
     }
     if (!item.name.empty() && !names.insert(item.name).second)
       c.error(node["name"], "duplicate " + what + " name '" + item.name +
@@ -84,7 +94,8 @@ WorkerSpec parse_worker(YamlChecker& c, const YAML::Node& node, bool is_cleaner)
                  {"command", "parameters", "checklist", "quithooks", "timeout", "append-variance"},
                  what);
   w.command = c.required_string(node, "command", what);
-  if (w.command.empty() && node["command"]) c.error(node["command"], "empty command; expected an executable");
+  if (w.command.empty() && node["command"])
+    c.error(node["command"], "empty command; expected an executable");
   if (node["parameters"]) {
     const YAML::Node& params = node["parameters"];
     if (c.expect_sequence(params, "parameters", /*allow_empty=*/true))
@@ -97,9 +108,11 @@ WorkerSpec parse_worker(YamlChecker& c, const YAML::Node& node, bool is_cleaner)
   if (node["quithooks"]) w.quithooks = parse_match_items(c, node["quithooks"], "quithooks");
   if (node["timeout"]) {
     w.timeout_s = c.scalar_double(node["timeout"], "timeout");
-    if (w.timeout_s < 0) c.error(node["timeout"], "negative timeout; expected seconds >= 0 (0 = none)");
+    if (w.timeout_s < 0)
+      c.error(node["timeout"], "negative timeout; expected seconds >= 0 (0 = none)");
   }
-  if (node["append-variance"]) w.append_variance = c.scalar_bool(node["append-variance"], "append-variance");
+  if (node["append-variance"])
+    w.append_variance = c.scalar_bool(node["append-variance"], "append-variance");
   return w;
 }
 
@@ -264,14 +277,20 @@ TaskVariance parse_variance(YamlChecker& c, const std::string& name, const YAML:
     }
     if (node["distribution"]) {
       const std::string d = c.scalar_string(node["distribution"], "distribution");
-      if (d == "uniform") v.distribution = Distribution::kUniform;
-      else if (d == "normal") v.distribution = Distribution::kNormal;
-      else c.error(node["distribution"], "unknown distribution '" + d + "'; expected uniform or normal");
+      if (d == "uniform")
+        v.distribution = Distribution::kUniform;
+      else if (d == "normal")
+        v.distribution = Distribution::kNormal;
+      else
+        c.error(node["distribution"],
+                "unknown distribution '" + d + "'; expected uniform or normal");
     }
   }
   if (c.require(node, "default", "task variance '" + name + "'")) {
-    if (is_choice) parse_choice_default(c, node["default"], v);
-    else parse_range_default(c, node["default"], v);
+    if (is_choice)
+      parse_choice_default(c, node["default"], v);
+    else
+      parse_range_default(c, node["default"], v);
   }
   return v;
 }
@@ -328,7 +347,8 @@ LearningSchedule parse_learning(YamlChecker& c, const YAML::Node& node) {
   LearningSchedule l;
   if (!c.expect_map(node, "campaign.learning")) return l;
   c.check_keys(node, {"batch-episodes", "nightly-at", "command"}, "campaign.learning");
-  if (node["batch-episodes"]) l.batch_episodes = c.scalar_int(node["batch-episodes"], "batch-episodes", 0);
+  if (node["batch-episodes"])
+    l.batch_episodes = c.scalar_int(node["batch-episodes"], "batch-episodes", 0);
   if (node["nightly-at"]) {
     l.nightly_at = c.scalar_string(node["nightly-at"], "nightly-at");
     const auto& t = l.nightly_at;
@@ -356,11 +376,14 @@ CampaignConfig parse_campaign(YamlChecker& c, const YAML::Node& node) {
   if (node["retries"]) cc.retries = c.scalar_int(node["retries"], "retries", 0);
   if (node["grace-period"]) {
     cc.grace_period_s = c.scalar_double(node["grace-period"], "grace-period");
-    if (cc.grace_period_s < 0) c.error(node["grace-period"], "negative grace-period; expected seconds >= 0");
+    if (cc.grace_period_s < 0)
+      c.error(node["grace-period"], "negative grace-period; expected seconds >= 0");
   }
   if (node["cleaner-timeout"]) {
     cc.cleaner_timeout_s = c.scalar_double(node["cleaner-timeout"], "cleaner-timeout");
-    if (cc.cleaner_timeout_s < 0) c.error(node["cleaner-timeout"], "negative cleaner-timeout; expected seconds >= 0 (0 = none)");
+    if (cc.cleaner_timeout_s < 0)
+      c.error(node["cleaner-timeout"],
+              "negative cleaner-timeout; expected seconds >= 0 (0 = none)");
   }
   if (node["max-cleaner-failures"])
     cc.max_cleaner_failures = c.scalar_int(node["max-cleaner-failures"], "max-cleaner-failures", 1);
@@ -394,8 +417,10 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
     throw ExperimentError(c.problems());
   }
   if (c.expect_map(root, "experiment description")) {
-    c.check_keys(root, {"meta-information", "changelog", "task-variances", "workers", "cleaners", "campaign"},
-                 "top level");
+    c.check_keys(
+        root,
+        {"meta-information", "changelog", "task-variances", "workers", "cleaners", "campaign"},
+        "top level");
     if (root["meta-information"]) ex.meta = parse_meta(c, root["meta-information"]);
     if (root["changelog"]) ex.changelog = parse_changelog(c, root["changelog"]);
     if (root["task-variances"]) ex.variances = parse_variances(c, root["task-variances"]);
@@ -411,7 +436,9 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
 Experiment load_experiment(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in)
-    throw ExperimentError({file.string() + ": cannot read the file; expected a readable YAML experiment description"});
+    throw ExperimentError(
+        {file.string() +
+         ": cannot read the file; expected a readable YAML experiment description"});
   std::ostringstream text;
   text << in.rdbuf();
   Experiment ex = parse_experiment(text.str(), file);  // messages name the path as given

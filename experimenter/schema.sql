@@ -49,6 +49,7 @@ CREATE TABLE IF NOT EXISTS episodes (
   failure_detail  TEXT,                  -- e.g. the checklist item missing, the quit hook
   task_outcome    TEXT,                  -- outcome recorded in episode.db, if ingested
   ingested        INTEGER NOT NULL DEFAULT 0,  -- 1 once episode.db was copied in
+  em_episode_id   INTEGER,               -- the recorder's id of the ingested memory
   UNIQUE (campaign_id, episode_index)
 );
 CREATE INDEX IF NOT EXISTS episodes_by_status ON episodes(campaign_id, status);

@@ -85,7 +85,8 @@ nlohmann::json parse_override(const TaskVariance& v, const std::string& text) {
       for (const auto& p : parts)
         if (!has_symbol(v, p))
           throw VarianceOverrideError(where + "unknown item '" + p +
-                                      "'; expected a comma-separated subset of " + known_symbols(v));
+                                      "'; expected a comma-separated subset of " +
+                                      known_symbols(v));
       if (chosen.empty() && !v.allow_empty)
         throw VarianceOverrideError(where + "empty selection but allow-empty is false");
       return chosen;
@@ -154,7 +155,7 @@ nlohmann::json sample_variance(const std::vector<TaskVariance>& variances,
         values[v.name] = options.use_defaults
                              ? v.default_symbols.front()
                              : v.items[static_cast<std::size_t>(rng.uniform_int(
-                                             0, static_cast<std::int64_t>(v.items.size()) - 1))]
+                                           0, static_cast<std::int64_t>(v.items.size()) - 1))]
                                    .symbol;
         break;
       case VarianceType::kMultipleChoice:

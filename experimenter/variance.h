@@ -20,7 +20,7 @@ class VarianceOverrideError : public std::invalid_argument {
 
 /// Options of one draw.
 struct VarianceOptions {
-  bool use_defaults = false;                    ///< `--no-variance`: defaults only
+  bool use_defaults = false;                     ///< `--no-variance`: defaults only
   std::map<std::string, std::string> overrides;  ///< `--set NAME=VALUE`, as given
 };
 

@@ -13,11 +13,16 @@ namespace {
 const char* kind_name(const YAML::Node& node) {
   if (!node) return "nothing";
   switch (node.Type()) {
-    case YAML::NodeType::Null: return "an empty value";
-    case YAML::NodeType::Scalar: return "a scalar";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a map";
-    default: return "an undefined value";
+    case YAML::NodeType::Null:
+      return "an empty value";
+    case YAML::NodeType::Scalar:
+      return "a scalar";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a map";
+    default:
+      return "an undefined value";
   }
 }
 
@@ -72,8 +77,8 @@ void YamlChecker::check_keys(const YAML::Node& map, std::initializer_list<const 
                              const std::string& what) {
   for (const auto& kv : map) {
     const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
-    const bool known = std::any_of(allowed.begin(), allowed.end(),
-                                   [&](const char* a) { return key == a; });
+    const bool known =
+        std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; });
     if (known) continue;
     std::string expected, closest;
     std::size_t best = std::numeric_limits<std::size_t>::max();
@@ -84,7 +89,8 @@ void YamlChecker::check_keys(const YAML::Node& map, std::initializer_list<const 
     }
     std::string hint;
     if (best <= 3 && best < key.size()) hint = " (did you mean '" + closest + "'?)";
-    error(kv.first, "unknown key '" + key + "' in " + what + hint + "; expected one of: " + expected);
+    error(kv.first,
+          "unknown key '" + key + "' in " + what + hint + "; expected one of: " + expected);
   }
 }
 
@@ -144,8 +150,8 @@ int YamlChecker::scalar_int(const YAML::Node& node, const std::string& what, int
       const long long value = node.as<long long>();
       if (value >= min_value && value <= std::numeric_limits<int>::max())
         return static_cast<int>(value);
-      error(node, what + " " + node.Scalar() + " is out of range; expected an integer >= " +
-                      std::to_string(min_value));
+      error(node, what + " " + node.Scalar() +
+                      " is out of range; expected an integer >= " + std::to_string(min_value));
       return min_value;
     } catch (const YAML::Exception&) {
     }

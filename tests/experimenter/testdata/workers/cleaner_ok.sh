@@ -1,0 +1,3 @@
+#!/bin/sh
+# A cleaner that reports success.
+echo "cleanup done"
