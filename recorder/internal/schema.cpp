@@ -1,0 +1,48 @@
+// Creation and checking of the EM tables.
+#include "recorder/internal/schema.h"
+
+#include <fmt/format.h>
+
+#include "recorder/error.h"
+#include "recorder/ingest.h"
+#include "recorder/internal/sqlite.h"
+
+namespace autoexp::recorder {
+extern const char* const kSchemaSql;
+}
+
+namespace autoexp::recorder::internal {
+
+const char* schema_sql() { return kSchemaSql; }
+
+void require_schema(sqlite3* db) {
+  if (!table_exists(db, "em_schema") || !table_exists(db, "em_episodes")) {
+    throw RecorderError(database_name(db),
+                        "is not an autoexp archive or episode.db (no em_schema/em_episodes table)");
+  }
+  Statement stmt(db, "SELECT version FROM em_schema");
+  if (!stmt.step()) throw RecorderError(database_name(db), "em_schema has no version row");
+  const auto version = stmt.column_int64(0);
+  if (version != kSchemaVersion) {
+    throw RecorderError(database_name(db), fmt::format("has EM schema version {}, expected {}",
+                                                       version, kSchemaVersion));
+  }
+}
+
+}  // namespace autoexp::recorder::internal
+
+namespace autoexp::recorder {
+
+void ensure_schema(sqlite3* db) {
+  internal::exec(db, internal::schema_sql());
+  internal::Statement count(db, "SELECT count(*) FROM em_schema");
+  count.step();
+  if (count.column_int64(0) == 0) {
+    internal::Statement insert(db, "INSERT INTO em_schema (version) VALUES (?)");
+    insert.bind(1, internal::kSchemaVersion).run();
+  } else {
+    internal::require_schema(db);
+  }
+}
+
+}  // namespace autoexp::recorder

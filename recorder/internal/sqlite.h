@@ -1,0 +1,99 @@
+// RAII wrappers of SQLite connections and prepared statements used throughout the
+// recorder; every failing return code becomes a RecorderError naming the database file.
+#pragma once
+
+#include <sqlite3.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace autoexp::recorder::internal {
+
+struct DbCloser {
+  void operator()(sqlite3* db) const { sqlite3_close_v2(db); }
+};
+/// An owned connection.
+using DbHandle = std::unique_ptr<sqlite3, DbCloser>;
+
+/// How open_database opens a file.
+enum class OpenMode {
+  kReadOnly,   // must exist; never written
+  kReadWrite,  // must exist
+  kCreate,     // created when missing
+};
+
+/// Opens `file`; throws RecorderError ("does not exist", "not a database", ...).
+DbHandle open_database(const std::filesystem::path& file, OpenMode mode);
+
+/// The main database file name of `db` (for messages); "" for in-memory databases.
+std::string database_name(sqlite3* db);
+
+/// Throws RecorderError with the connection's last error message after `what`.
+[[noreturn]] void throw_sqlite_error(sqlite3* db, std::string_view what);
+
+/// Runs one or more SQL statements without results.
+void exec(sqlite3* db, std::string_view sql);
+
+/// True when table `name` exists in the main schema of `db`.
+bool table_exists(sqlite3* db, std::string_view name);
+
+/// A prepared statement. Bind indices are 1-based, column indices 0-based.
+class Statement {
+ public:
+  Statement(sqlite3* db, std::string_view sql);
+  Statement(Statement&&) noexcept = default;
+  Statement& operator=(Statement&&) noexcept = default;
+
+  Statement& bind(int index, std::int64_t value);
+  Statement& bind(int index, int value) { return bind(index, static_cast<std::int64_t>(value)); }
+  Statement& bind(int index, double value);
+  Statement& bind(int index, std::string_view value);
+  Statement& bind(int index, const std::optional<double>& value);
+  Statement& bind_null(int index);
+
+  /// Advances; true while a row is available, false when done. Throws on error.
+  bool step();
+  /// Steps a statement that returns no row, then resets it for the next use.
+  void run();
+  /// Resets and clears bindings.
+  void reset();
+
+  std::int64_t column_int64(int column) const;
+  double column_double(int column) const;
+  std::string column_text(int column) const;
+  std::optional<double> column_optional_double(int column) const;
+  bool column_is_null(int column) const;
+  /// SQLITE_INTEGER, SQLITE_FLOAT, SQLITE_TEXT, SQLITE_BLOB or SQLITE_NULL.
+  int column_type(int column) const;
+
+  sqlite3_stmt* get() const { return stmt_.get(); }
+
+ private:
+  struct Finalizer {
+    void operator()(sqlite3_stmt* stmt) const { sqlite3_finalize(stmt); }
+  };
+  sqlite3* db_;
+  std::unique_ptr<sqlite3_stmt, Finalizer> stmt_;
+};
+
+/// A SAVEPOINT that rolls back unless release() is called; nests inside any transaction.
+class Savepoint {
+ public:
+  Savepoint(sqlite3* db, std::string name);
+  ~Savepoint();
+  Savepoint(const Savepoint&) = delete;
+  Savepoint& operator=(const Savepoint&) = delete;
+  /// Makes the changes part of the enclosing transaction (or commits when there is none).
+  void release();
+
+ private:
+  sqlite3* db_;
+  std::string name_;
+  bool open_ = true;
+};
+
+}  // namespace autoexp::recorder::internal
