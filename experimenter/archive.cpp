@@ -304,15 +304,22 @@ void Archive::finish_attempt(const EpisodeRecord& e, std::int64_t attempt_id,
   }
   if (final) {
     IngestOutcome ingested;
+    std::optional<std::string> ingest_error;
     std::error_code ec;
     if (ingest && std::filesystem::exists(episode_db, ec)) {
       const std::string key =
           "campaign " + std::to_string(e.campaign_id) + " episode " + std::to_string(e.index);
-      ingested = ingest(db_->get(), episode_db, key);
+      try {
+        ingested = ingest(db_->get(), episode_db, key);
+      } catch (const std::exception& error) {
+        // The recorder rolled its own part back; the episode is still final, with the reason.
+        ingest_error = error.what();
+      }
     }
     Statement(db_->get(),
               "UPDATE episodes SET status = ?, ended_at = ?, failure_worker = ?, "
-              "failure_detail = ?, task_outcome = ?, ingested = ?, em_episode_id = ? WHERE id = ?")
+              "failure_detail = ?, task_outcome = ?, ingested = ?, em_episode_id = ?, "
+              "ingest_error = ? WHERE id = ?")
         .bind(1, status)
         .bind(2, r.ended_at)
         .bind(3, r.failure_worker)
@@ -320,7 +327,8 @@ void Archive::finish_attempt(const EpisodeRecord& e, std::int64_t attempt_id,
         .bind(5, ingested.task_outcome)
         .bind(6, ingested.em_episode_id ? 1 : 0)
         .bind(7, ingested.em_episode_id)
-        .bind(8, e.id)
+        .bind(8, ingest_error)
+        .bind(9, e.id)
         .run();
   } else {
     Statement(db_->get(), "UPDATE episodes SET status = ? WHERE id = ?")

@@ -207,6 +207,7 @@ RunSummary run_campaign(const Experiment& ex, const RunOptions& o) {
   };
 
   std::vector<std::thread> threads;
+  std::exception_ptr fatal;  // an I/O error in a runner stops the campaign and is rethrown
   for (int j = 0; j < jobs; ++j) {
     threads.emplace_back([&] {
       for (;;) {
@@ -218,7 +219,14 @@ RunSummary run_campaign(const Experiment& ex, const RunOptions& o) {
           queue.pop_front();
           ++summary.episodes_run;
         }
-        run_one(std::move(e));
+        try {
+          run_one(std::move(e));
+        } catch (...) {
+          std::lock_guard lock(mutex);
+          if (!fatal) fatal = std::current_exception();
+          stop_pool = true;
+          break;
+        }
       }
       std::lock_guard lock(mutex);
       --running_threads;
@@ -240,6 +248,10 @@ RunSummary run_campaign(const Experiment& ex, const RunOptions& o) {
     }
   }
   for (auto& t : threads) t.join();
+  if (fatal) {
+    archive.set_campaign_state(campaign->id, "stopped");
+    std::rethrow_exception(fatal);
+  }
 
   summary.interrupted = o.stop && o.stop->load();
   summary.status = archive.status(campaign->id);

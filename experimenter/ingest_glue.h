@@ -5,9 +5,8 @@
 
 namespace autoexp::experimenter {
 
-/// The ingest function `autoexp run` uses: the recorder's ingest_episode once the recorder
-/// module provides it; an empty function (episode.db left in the episode directory, not
-/// copied into the archive) until then.
+/// The ingest function `autoexp run` uses: recorder::ingest_episode, after creating the
+/// recorder's tables in the archive when they are missing.
 IngestFunction recorder_ingest();
 
 }  // namespace autoexp::experimenter

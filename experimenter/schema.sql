@@ -50,6 +50,7 @@ CREATE TABLE IF NOT EXISTS episodes (
   task_outcome    TEXT,                  -- outcome recorded in episode.db, if ingested
   ingested        INTEGER NOT NULL DEFAULT 0,  -- 1 once episode.db was copied in
   em_episode_id   INTEGER,               -- the recorder's id of the ingested memory
+  ingest_error    TEXT,                  -- why episode.db could not be ingested, if so
   UNIQUE (campaign_id, episode_index)
 );
 CREATE INDEX IF NOT EXISTS episodes_by_status ON episodes(campaign_id, status);
