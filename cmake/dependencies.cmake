@@ -31,12 +31,13 @@ add_library(autoexp::boost_process ALIAS autoexp_boost_process)
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-# autoexp_add_test(NAME SOURCES... LIBS ...): one Catch2 binary registered with CTest.
-# Tests run with the repository root as working directory's reference via AUTOEXP_SOURCE_DIR.
+# autoexp_add_test(NAME SOURCES... LIBS ... [PROPERTIES key value ...]): one Catch2 binary;
+# each of its test cases becomes a CTest test (working directory: the tests folder), with
+# the given extra CTest properties (e.g. FIXTURES_REQUIRED slurm).
 function(autoexp_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE Catch2::Catch2WithMain autoexp::build_info ${ARG_LIBS})
   catch_discover_tests(${name} WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
-    PROPERTIES ENVIRONMENT "AUTOEXP_BUILD_DIR=${CMAKE_BINARY_DIR}")
+    PROPERTIES ENVIRONMENT "AUTOEXP_BUILD_DIR=${CMAKE_BINARY_DIR}" ${ARG_PROPERTIES})
 endfunction()

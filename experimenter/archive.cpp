@@ -212,20 +212,22 @@ std::vector<int> Archive::recover_interrupted(std::int64_t campaign_id) {
   std::vector<int> groups;
   Statement s(db_->get(),
               "SELECT a.process_groups FROM episode_attempts a JOIN episodes e ON e.id = "
-              "a.episode_id WHERE e.campaign_id = ? AND a.status = 'running'");
+              "a.episode_id WHERE e.campaign_id = ? AND a.status = 'running' AND a.backend_job IS "
+              "NULL");
   s.bind(1, campaign_id);
   while (s.step())
     for (const auto& g : nlohmann::json::parse(s.column_text(0))) groups.push_back(g.get<int>());
   Statement(db_->get(),
             "UPDATE episode_attempts SET status = 'interrupted', ended_at = ?, failure_detail = "
-            "'supervisor died' WHERE status = 'running' AND episode_id IN (SELECT id FROM "
-            "episodes WHERE campaign_id = ?)")
+            "'supervisor died' WHERE status = 'running' AND backend_job IS NULL AND episode_id "
+            "IN (SELECT id FROM episodes WHERE campaign_id = ?)")
       .bind(1, wall_now())
       .bind(2, campaign_id)
       .run();
   Statement(db_->get(),
             "UPDATE episodes SET status = 'interrupted' WHERE campaign_id = ? AND status = "
-            "'running'")
+            "'running' AND NOT EXISTS (SELECT 1 FROM episode_attempts a WHERE a.episode_id = "
+            "episodes.id AND a.status = 'running' AND a.backend_job IS NOT NULL)")
       .bind(1, campaign_id)
       .run();
   t.commit();
@@ -348,6 +350,82 @@ void Archive::set_campaign_state(std::int64_t campaign_id, const std::string& st
       .bind(2, state)
       .bind(3, wall_now())
       .bind(4, campaign_id)
+      .run();
+}
+
+std::vector<Archive::RunningAttempt> Archive::running_backend_attempts(std::int64_t campaign_id) {
+  std::lock_guard lock(mutex_);
+  Statement s(db_->get(),
+              "SELECT e.id, e.episode_index, e.seed, e.variance_json, e.status, e.attempts, "
+              "e.model_version, e.is_control, "
+              "(SELECT count(*) FROM episode_attempts x WHERE x.episode_id = e.id AND x.status "
+              "IN ('timeout','crashed','setup-failed')), a.id, a.attempt, a.episode_dir, "
+              "a.backend_job FROM episode_attempts a JOIN episodes e ON e.id = a.episode_id "
+              "WHERE e.campaign_id = ? AND a.status = 'running' AND a.backend_job IS NOT NULL "
+              "ORDER BY e.episode_index");
+  s.bind(1, campaign_id);
+  std::vector<RunningAttempt> out;
+  while (s.step()) {
+    RunningAttempt r;
+    EpisodeRecord& e = r.episode;
+    e.id = s.column_int(0);
+    e.campaign_id = campaign_id;
+    e.index = s.column_int(1);
+    e.seed = from_db(s.column_int(2));
+    e.variance = nlohmann::json::parse(s.column_text(3));
+    e.status = s.column_text(4);
+    e.attempts = static_cast<int>(s.column_int(5));
+    e.model_version = s.column_text(6);
+    e.is_control = s.column_int(7) != 0;
+    e.infrastructure_failures = static_cast<int>(s.column_int(8));
+    r.attempt_id = s.column_int(9);
+    r.attempt = static_cast<int>(s.column_int(10));
+    r.dir = s.column_text(11);
+    r.backend_job = s.column_text(12);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::int64_t Archive::add_submission(std::int64_t campaign_id, const std::string& job_name,
+                                     const std::filesystem::path& manifest, int tasks) {
+  std::lock_guard lock(mutex_);
+  Statement(db_->get(),
+            "INSERT INTO slurm_submissions(campaign_id, job_name, manifest, tasks, submitted_at) "
+            "VALUES (?,?,?,?,?)")
+      .bind(1, campaign_id)
+      .bind(2, job_name)
+      .bind(3, manifest.string())
+      .bind(4, tasks)
+      .bind(5, wall_now())
+      .run();
+  return sqlite3_last_insert_rowid(db_->get());
+}
+
+void Archive::set_submission_job(std::int64_t submission_id, const std::string& job_id) {
+  std::lock_guard lock(mutex_);
+  Statement(db_->get(), "UPDATE slurm_submissions SET job_id = ? WHERE id = ?")
+      .bind(1, job_id)
+      .bind(2, submission_id)
+      .run();
+}
+
+std::vector<Archive::Submission> Archive::submissions(std::int64_t campaign_id) {
+  std::lock_guard lock(mutex_);
+  Statement s(db_->get(),
+              "SELECT id, job_name, coalesce(job_id, '') FROM slurm_submissions WHERE "
+              "campaign_id = ? ORDER BY id");
+  s.bind(1, campaign_id);
+  std::vector<Submission> out;
+  while (s.step()) out.push_back({s.column_int(0), s.column_text(1), s.column_text(2)});
+  return out;
+}
+
+void Archive::set_backend_job(std::int64_t attempt_id, const std::string& backend_job) {
+  std::lock_guard lock(mutex_);
+  Statement(db_->get(), "UPDATE episode_attempts SET backend_job = ? WHERE id = ?")
+      .bind(1, backend_job)
+      .bind(2, attempt_id)
       .run();
 }
 

@@ -121,6 +121,29 @@ class Archive {
                       const std::filesystem::path& episode_db, const IngestFunction& ingest);
 
   void set_campaign_state(std::int64_t campaign_id, const std::string& state);
+
+  // --- Slurm backend bookkeeping ---
+  /// An attempt handed to a backend and not concluded yet.
+  struct RunningAttempt {
+    EpisodeRecord episode;
+    std::int64_t attempt_id = 0;
+    int attempt = 0;
+    std::filesystem::path dir;
+    std::string backend_job;  ///< "s<submission>:<task>"
+  };
+  /// Attempts of a campaign in status running that a backend owns (backend_job set).
+  std::vector<RunningAttempt> running_backend_attempts(std::int64_t campaign_id);
+  /// Records a submission (job id unknown yet); returns its id.
+  std::int64_t add_submission(std::int64_t campaign_id, const std::string& job_name,
+                              const std::filesystem::path& manifest, int tasks);
+  void set_submission_job(std::int64_t submission_id, const std::string& job_id);
+  struct Submission {
+    std::int64_t id = 0;
+    std::string job_name, job_id;
+  };
+  std::vector<Submission> submissions(std::int64_t campaign_id);
+  /// Ties an attempt to a backend job ("s<submission>:<task>").
+  void set_backend_job(std::int64_t attempt_id, const std::string& backend_job);
   /// Counts of one campaign.
   CampaignStatus status(std::int64_t campaign_id);
 

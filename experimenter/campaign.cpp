@@ -1,4 +1,4 @@
-// Campaign creation, resume and the local pool of episode runners.
+// Campaign creation and resume; the backends (local_pool.cpp, slurm_backend.cpp) run it.
 #include "experimenter/campaign.h"
 
 #include <signal.h>
@@ -10,10 +10,9 @@
 #include <random>
 #include <thread>
 
+#include "experimenter/internal/campaign_context.h"
 #include "experimenter/progress.h"
-#include "experimenter/signals.h"
 #include "experimenter/variance.h"
-#include "experimenter/worker_process.h"
 #include "learners/random.h"
 
 namespace autoexp::experimenter {
@@ -48,19 +47,6 @@ std::string resume_conflict(const CampaignRecord& c, const Experiment& ex, const
   if (o.episodes && *o.episodes != s.value("episodes", 0))
     return "the episode count differs (stored: " + std::to_string(s.value("episodes", 0)) + ")";
   return {};
-}
-
-fs::path episode_dir(const fs::path& archive, std::int64_t campaign_id, std::int64_t index,
-                     int attempt) {
-  char name[64];
-  std::snprintf(name, sizeof name, "episode-%06lld.a%d", static_cast<long long>(index), attempt);
-  return archive.parent_path() / ("campaign-" + std::to_string(campaign_id)) / name;
-}
-
-// Kills what a killed supervisor left behind, before its episodes run again.
-void kill_stale_groups(const std::vector<int>& groups) {
-  for (int pgid : groups)
-    if (process_group_alive(pgid)) ::kill(-pgid, SIGKILL);
 }
 
 }  // namespace
@@ -134,123 +120,17 @@ RunSummary run_campaign(const Experiment& ex, const RunOptions& o) {
   }
   summary.campaign_id = campaign->id;
   archive.set_campaign_state(campaign->id, "running");
-  kill_stale_groups(archive.recover_interrupted(campaign->id));
 
-  // The pool: `jobs` threads take episodes in index order.
-  std::deque<EpisodeRecord> queue;
-  for (auto& e : archive.unfinished_episodes(campaign->id)) queue.push_back(std::move(e));
-  std::mutex mutex;
-  std::condition_variable changed;
-  int running_threads = 0;
-  int consecutive_cleaner_failures = 0;
-  std::atomic<bool> stop_pool{false};
-  const auto should_stop = [&] { return stop_pool.load() || (o.stop && o.stop->load()); };
-  // One flag for the runners: set by a signal or by the cleaner rule.
-  std::atomic<bool> runner_stop{false};
-  Progress progress(campaign->episodes_planned, archive.status(campaign->id), o.interactive);
-
-  const auto run_one = [&](EpisodeRecord e) {
-    int attempt = e.attempts;
-    for (;;) {
-      ++attempt;
-      const fs::path dir = episode_dir(summary.archive, campaign->id, e.index, attempt);
-      std::error_code ec;
-      fs::remove_all(dir, ec);  // fresh and empty, whatever an earlier run left
-      const std::int64_t attempt_id = archive.begin_attempt(e, attempt, dir);
-      EpisodeRequest request;
-      request.experiment = &ex;
-      request.campaign_id = campaign->id;
-      request.episode_index = e.index;
-      request.seed = e.seed;
-      request.variance = e.variance;
-      request.models = e.model_version;
-      request.episode_dir = dir;
-      request.command_dir = ex.file.parent_path();
-      request.extra_path = o.extra_path;
-      request.grace_period_s = o.grace_period_s.value_or(ex.campaign.grace_period_s);
-      request.cleaner_timeout_s = ex.campaign.cleaner_timeout_s;
-      request.tail_lines = ex.campaign.output_tail_lines;
-      request.stop = &runner_stop;
-      std::vector<int> live;
-      request.on_process_groups = [&](const std::vector<int>& groups) {
-        for (int g : live) unregister_process_group(g);
-        for (int g : groups) register_process_group(g);
-        live = groups;
-        archive.set_process_groups(attempt_id, groups);
-      };
-      const EpisodeResult result = run_episode(request);
-      for (int g : live) unregister_process_group(g);
-
-      bool final = result.status != RunStatus::kInterrupted;
-      if (final && is_infrastructure_failure(result.status) &&
-          e.infrastructure_failures < retries) {
-        final = false;  // retried with the same seed and variance
-        ++e.infrastructure_failures;
-      }
-      archive.finish_attempt(e, attempt_id, result, final, dir / "episode.db", o.ingest);
-      {
-        std::lock_guard lock(mutex);
-        progress.attempt_finished(result, final);
-        if (result.cleaners_ok) {
-          consecutive_cleaner_failures = 0;
-        } else if (++consecutive_cleaner_failures >= ex.campaign.max_cleaner_failures) {
-          summary.stopped_by_cleaners = true;
-          summary.stop_reason = std::to_string(consecutive_cleaner_failures) +
-                                " consecutive cleaner failures (last: " + result.cleaner_failure +
-                                "); stopping rather than running on a dirty environment";
-          stop_pool = true;
-        }
-      }
-      changed.notify_all();
-      if (final || result.status == RunStatus::kInterrupted || should_stop()) return;
-    }
-  };
-
-  std::vector<std::thread> threads;
-  std::exception_ptr fatal;  // an I/O error in a runner stops the campaign and is rethrown
-  for (int j = 0; j < jobs; ++j) {
-    threads.emplace_back([&] {
-      for (;;) {
-        EpisodeRecord e;
-        {
-          std::lock_guard lock(mutex);
-          if (queue.empty() || should_stop()) break;
-          e = std::move(queue.front());
-          queue.pop_front();
-          ++summary.episodes_run;
-        }
-        try {
-          run_one(std::move(e));
-        } catch (...) {
-          std::lock_guard lock(mutex);
-          if (!fatal) fatal = std::current_exception();
-          stop_pool = true;
-          break;
-        }
-      }
-      std::lock_guard lock(mutex);
-      --running_threads;
-      changed.notify_all();
-    });
-    std::lock_guard lock(mutex);
-    ++running_threads;
-  }
-
-  // The main thread watches for stop requests and reports progress.
-  {
-    std::unique_lock lock(mutex);
-    while (running_threads > 0) {
-      changed.wait_for(lock, std::chrono::milliseconds(200));
-      if (should_stop()) runner_stop = true;
-      if (o.progress) {
-        if (auto line = progress.line_due()) o.progress(*line);
-      }
-    }
-  }
-  for (auto& t : threads) t.join();
-  if (fatal) {
+  internal::CampaignContext ctx(ex, o, archive, *campaign, summary);
+  const std::string backend = o.backend.value_or(ex.campaign.backend);
+  try {
+    if (backend == "slurm")
+      internal::run_slurm(ctx);
+    else
+      internal::run_local_pool(ctx);
+  } catch (...) {
     archive.set_campaign_state(campaign->id, "stopped");
-    std::rethrow_exception(fatal);
+    throw;
   }
 
   summary.interrupted = o.stop && o.stop->load();
@@ -260,7 +140,7 @@ RunSummary run_campaign(const Experiment& ex, const RunOptions& o) {
       count_of(counts, "planned") + count_of(counts, "running") + count_of(counts, "interrupted");
   archive.set_campaign_state(campaign->id, unfinished == 0 ? "finished" : "stopped");
   summary.status.campaign.state = unfinished == 0 ? "finished" : "stopped";
-  if (o.progress) o.progress(progress.final_line());
+  if (o.progress) o.progress(ctx.progress.final_line());
   return summary;
 }
 

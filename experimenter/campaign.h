@@ -26,10 +26,15 @@ struct RunOptions {
   bool no_variance = false;
   std::map<std::string, std::string> overrides;  ///< --set NAME=VALUE
   bool new_campaign = false;
-  IngestFunction ingest;                ///< copies episode.db into the archive (recorder)
-  std::vector<std::string> extra_path;  ///< prepended to the workers' PATH
-  std::atomic<bool>* stop = nullptr;    ///< set from a signal handler to stop cleanly
-  bool interactive = false;             ///< live progress line (TTY) instead of log lines
+  std::optional<std::string> backend;  ///< "local" or "slurm" (else campaign.backend)
+  std::optional<std::string> partition;
+  std::optional<int> array_parallelism, episodes_per_task;
+  std::vector<std::string> sbatch_args;   ///< added to campaign.slurm.sbatch-args
+  std::filesystem::path autoexp_program;  ///< this program, run by Slurm array tasks
+  IngestFunction ingest;                  ///< copies episode.db into the archive (recorder)
+  std::vector<std::string> extra_path;    ///< prepended to the workers' PATH
+  std::atomic<bool>* stop = nullptr;      ///< set from a signal handler to stop cleanly
+  bool interactive = false;               ///< live progress line (TTY) instead of log lines
   std::function<void(const std::string&)> progress;  ///< receives progress text
 };
 

@@ -12,8 +12,10 @@
 #include "experimenter/campaign.h"
 #include "experimenter/experiment_parser.h"
 #include "experimenter/ingest_glue.h"
+#include "experimenter/internal/campaign_context.h"
 #include "experimenter/progress.h"
 #include "experimenter/signals.h"
+#include "experimenter/slurm_task.h"
 #include "experimenter/status_report.h"
 #include "experimenter/variance.h"
 
@@ -25,11 +27,13 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitCleanersFailed = 3;
 constexpr int kExitInterrupted = 130;
 
-std::filesystem::path own_bin_dir() {
+std::filesystem::path own_executable() {
   std::error_code ec;
   const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::filesystem::path() : exe.parent_path();
+  return ec ? std::filesystem::path() : exe;
 }
+
+std::filesystem::path own_bin_dir() { return own_executable().parent_path(); }
 
 Experiment load_or_exit(const std::string& file) {
   try {
@@ -59,6 +63,9 @@ struct RunArgs {
   std::string seed;
   bool no_variance = false, new_campaign = false;
   std::vector<std::string> sets;
+  std::string backend, partition;
+  int array_parallelism = -1, episodes_per_task = 0;
+  std::vector<std::string> sbatch_args;
 };
 
 void add_run(CLI::App& app) {
@@ -77,6 +84,16 @@ void add_run(CLI::App& app) {
   cmd->add_flag("--no-variance", a->no_variance, "Use every task variance's default");
   cmd->add_option("--set", a->sets, "Fix one task variance: NAME=VALUE (multiple-choice: a,b)");
   cmd->add_flag("--new-campaign", a->new_campaign, "Start a new campaign instead of resuming");
+  cmd->add_option("--backend", a->backend, "Where episodes run: local (default) or slurm")
+      ->check(CLI::IsMember({"local", "slurm"}));
+  cmd->add_option("--partition", a->partition, "Slurm partition");
+  cmd->add_option("--array-parallelism", a->array_parallelism,
+                  "Slurm: array tasks at once (0 = no limit)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--episodes-per-task", a->episodes_per_task, "Slurm: episodes per array task")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--sbatch-arg", a->sbatch_args, "Slurm: extra sbatch argument (repeatable)")
+      ->allow_extra_args(false);
   cmd->callback([a] {
     const Experiment ex = load_or_exit(a->file);
     RunOptions o;
@@ -112,12 +129,12 @@ void add_run(CLI::App& app) {
       std::fprintf(stderr, "autoexp run: %s\n", e.what());
       throw CLI::RuntimeError(kExitBadInput);
     }
-    if (ex.campaign.backend != "local") {
-      std::fprintf(stderr,
-                   "autoexp run: backend '%s' is not available in this build; expected local\n",
-                   ex.campaign.backend.c_str());
-      throw CLI::RuntimeError(kExitBadInput);
-    }
+    if (!a->backend.empty()) o.backend = a->backend;
+    if (!a->partition.empty()) o.partition = a->partition;
+    if (a->array_parallelism >= 0) o.array_parallelism = a->array_parallelism;
+    if (a->episodes_per_task > 0) o.episodes_per_task = a->episodes_per_task;
+    o.sbatch_args = a->sbatch_args;
+    o.autoexp_program = own_executable();
     o.ingest = recorder_ingest();
     o.extra_path = {own_bin_dir().string()};
     o.interactive = ::isatty(STDERR_FILENO) != 0;
@@ -184,12 +201,62 @@ void add_status(CLI::App& app) {
   });
 }
 
+void add_slurm_task(CLI::App& app) {
+  auto manifest = std::make_shared<std::string>();
+  auto task = std::make_shared<int>(-1);
+  auto* cmd =
+      app.add_subcommand("slurm-task", "Run one Slurm array task's episodes (used by job scripts)");
+  cmd->group("Internal");
+  cmd->add_option("--manifest", *manifest, "Submission manifest (JSON)")->required();
+  cmd->add_option("--task", *task, "Array task index ($SLURM_ARRAY_TASK_ID)")->required();
+  cmd->callback([manifest, task] {
+    const SlurmManifest m = read_manifest(*manifest);
+    std::atomic<bool> stop{false};
+    install_stop_handlers(&stop);
+    const int code = run_slurm_task(m, *task, &stop);
+    remove_stop_handlers();
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+}
+
+void add_cancel(CLI::App& app) {
+  auto archive = std::make_shared<std::string>();
+  auto campaign = std::make_shared<std::int64_t>(0);
+  auto* cmd =
+      app.add_subcommand("cancel", "Cancel a Slurm campaign's jobs (scancel); resume with run");
+  cmd->add_option("--archive", *archive, "Archive file")->required();
+  cmd->add_option("--campaign", *campaign, "Campaign id (default: the latest)");
+  cmd->callback([archive, campaign] {
+    if (!std::filesystem::exists(*archive)) {
+      std::fprintf(stderr, "autoexp cancel: %s: no such archive\n", archive->c_str());
+      throw CLI::RuntimeError(kExitBadInput);
+    }
+    Archive a(*archive, /*create=*/false);
+    const auto all = a.campaigns();
+    if (all.empty()) {
+      std::fprintf(stderr, "autoexp cancel: %s: no campaigns\n", archive->c_str());
+      throw CLI::RuntimeError(kExitBadInput);
+    }
+    const std::int64_t id = *campaign > 0 ? *campaign : all.back().id;
+    if (!a.campaign(id)) {
+      std::fprintf(stderr, "autoexp cancel: %s: no campaign %lld\n", archive->c_str(),
+                   static_cast<long long>(id));
+      throw CLI::RuntimeError(kExitBadInput);
+    }
+    internal::cancel_slurm_jobs(a, id, *archive);
+    std::printf("campaign %lld: Slurm jobs cancelled; `autoexp run` resumes it\n",
+                static_cast<long long>(id));
+  });
+}
+
 }  // namespace
 
 void add_commands(CLI::App& app) {
   add_run(app);
   add_validate(app);
   add_status(app);
+  add_cancel(app);
+  add_slurm_task(app);
 }
 
 }  // namespace autoexp::experimenter

@@ -76,6 +76,15 @@ struct LearningSchedule {
   std::vector<std::string> command;  ///< learner argv; empty = `autoexp learn`
 };
 
+/// `slurm:` under `campaign:` — how the Slurm backend submits episodes.
+struct SlurmSettings {
+  std::string partition;                 ///< sbatch --partition; empty = the cluster's default
+  int array_parallelism = 0;             ///< at most N array tasks at once (%N); 0 = no limit
+  int episodes_per_task = 1;             ///< episodes run one after the other by one array task
+  std::vector<std::string> sbatch_args;  ///< extra sbatch arguments, e.g. "--time=01:00:00"
+  double poll_interval_s = 1.0;          ///< how often the supervisor looks at jobs and results
+};
+
 /// autoexp's additions under `campaign:`; each can be overridden on the command line.
 struct CampaignConfig {
   int episodes = 10;                  ///< episodes in the campaign
@@ -89,6 +98,7 @@ struct CampaignConfig {
   int output_tail_lines = 250;        ///< output lines kept per episode attempt
   std::string backend = "local";      ///< "local" (process pool) or "slurm"
   LearningSchedule learning;
+  SlurmSettings slurm;
 };
 
 /// `meta-information`: who is responsible for the description.

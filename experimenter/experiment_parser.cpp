@@ -362,12 +362,33 @@ LearningSchedule parse_learning(YamlChecker& c, const YAML::Node& node) {
   return l;
 }
 
+SlurmSettings parse_slurm(YamlChecker& c, const YAML::Node& node) {
+  SlurmSettings s;
+  if (!c.expect_map(node, "campaign.slurm")) return s;
+  c.check_keys(
+      node, {"partition", "array-parallelism", "episodes-per-task", "sbatch-args", "poll-interval"},
+      "campaign.slurm");
+  s.partition = c.optional_string(node, "partition", "");
+  if (node["array-parallelism"])
+    s.array_parallelism = c.scalar_int(node["array-parallelism"], "array-parallelism", 0);
+  if (node["episodes-per-task"])
+    s.episodes_per_task = c.scalar_int(node["episodes-per-task"], "episodes-per-task", 1);
+  if (node["sbatch-args"] && c.expect_sequence(node["sbatch-args"], "sbatch-args", true))
+    for (const auto& a : node["sbatch-args"])
+      s.sbatch_args.push_back(c.scalar_string(a, "sbatch-args"));
+  if (node["poll-interval"]) {
+    s.poll_interval_s = c.scalar_double(node["poll-interval"], "poll-interval");
+    if (s.poll_interval_s <= 0) c.error(node["poll-interval"], "poll-interval must be > 0 seconds");
+  }
+  return s;
+}
+
 CampaignConfig parse_campaign(YamlChecker& c, const YAML::Node& node) {
   CampaignConfig cc;
   if (!c.expect_map(node, "campaign")) return cc;
   c.check_keys(node,
                {"episodes", "jobs", "seed", "archive", "retries", "grace-period", "cleaner-timeout",
-                "max-cleaner-failures", "output-tail-lines", "backend", "learning"},
+                "max-cleaner-failures", "output-tail-lines", "backend", "learning", "slurm"},
                "campaign");
   if (node["episodes"]) cc.episodes = c.scalar_int(node["episodes"], "episodes", 1);
   if (node["jobs"]) cc.jobs = c.scalar_int(node["jobs"], "jobs", 1);
@@ -395,6 +416,7 @@ CampaignConfig parse_campaign(YamlChecker& c, const YAML::Node& node) {
       c.error(node["backend"], "unknown backend '" + cc.backend + "'; expected local or slurm");
   }
   if (node["learning"]) cc.learning = parse_learning(c, node["learning"]);
+  if (node["slurm"]) cc.slurm = parse_slurm(c, node["slurm"]);
   return cc;
 }
 

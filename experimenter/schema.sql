@@ -68,7 +68,19 @@ CREATE TABLE IF NOT EXISTS episode_attempts (
   output_tail    TEXT NOT NULL DEFAULT '',    -- last lines of all worker output
   failure_worker TEXT,
   failure_detail TEXT,
+  backend_job    TEXT,                   -- Slurm: "s<submission>:<array task>"; NULL = local
   UNIQUE (episode_id, attempt)
+);
+
+-- Slurm backend: one row per job-array submission.
+CREATE TABLE IF NOT EXISTS slurm_submissions (
+  id           INTEGER PRIMARY KEY,
+  campaign_id  INTEGER NOT NULL REFERENCES campaigns(id),
+  job_name     TEXT NOT NULL,            -- autoexp-c<campaign>-s<id>, to find it again
+  job_id       TEXT,                     -- set once sbatch answered
+  manifest     TEXT NOT NULL,            -- JSON file the array tasks read
+  tasks        INTEGER NOT NULL,
+  submitted_at REAL NOT NULL
 );
 
 -- One row per worker or cleaner process of an attempt.

@@ -8,3 +8,14 @@ add_executable(em_worker em_worker.cpp)
 target_link_libraries(em_worker PRIVATE autoexp::recorder)
 # The kill/resume tests run the real `autoexp` program.
 add_dependencies(experimenter_test autoexp em_worker)
+
+# The Slurm backend against a real single-node Slurm: the fixture starts and stops it.
+autoexp_add_test(experimenter_slurm_test
+  SOURCES slurm_test.cpp test_support.cpp
+  LIBS autoexp::experimenter
+  PROPERTIES FIXTURES_REQUIRED slurm RESOURCE_LOCK slurm TIMEOUT 300)
+add_dependencies(experimenter_slurm_test autoexp)
+add_test(NAME slurm_local_start COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm-local start)
+add_test(NAME slurm_local_stop COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm-local stop)
+set_tests_properties(slurm_local_start PROPERTIES FIXTURES_SETUP slurm)
+set_tests_properties(slurm_local_stop PROPERTIES FIXTURES_CLEANUP slurm)

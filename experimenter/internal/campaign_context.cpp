@@ -1,0 +1,66 @@
+// The shared part of the campaign backends: directories, requests, the retry rule.
+#include "experimenter/internal/campaign_context.h"
+
+#include <cstdio>
+
+namespace autoexp::experimenter::internal {
+
+CampaignContext::CampaignContext(const Experiment& experiment, const RunOptions& options,
+                                 Archive& archive_, CampaignRecord campaign_, RunSummary& summary_)
+    : ex(experiment),
+      o(options),
+      archive(archive_),
+      campaign(std::move(campaign_)),
+      summary(summary_),
+      jobs(options.jobs.value_or(experiment.campaign.jobs)),
+      retries(options.retries.value_or(experiment.campaign.retries)),
+      progress(campaign.episodes_planned, archive_.status(campaign.id), options.interactive) {}
+
+std::filesystem::path CampaignContext::episode_dir(std::int64_t index, int attempt) const {
+  char name[64];
+  std::snprintf(name, sizeof name, "episode-%06lld.a%d", static_cast<long long>(index), attempt);
+  return std::filesystem::absolute(summary.archive).parent_path() /
+         ("campaign-" + std::to_string(campaign.id)) / name;
+}
+
+EpisodeRequest CampaignContext::request_for(const EpisodeRecord& e,
+                                            const std::filesystem::path& dir) const {
+  EpisodeRequest request;
+  request.experiment = &ex;
+  request.campaign_id = campaign.id;
+  request.episode_index = e.index;
+  request.seed = e.seed;
+  request.variance = e.variance;
+  request.models = e.model_version;
+  request.episode_dir = dir;
+  request.command_dir = ex.file.parent_path();
+  request.extra_path = o.extra_path;
+  request.grace_period_s = o.grace_period_s.value_or(ex.campaign.grace_period_s);
+  request.cleaner_timeout_s = ex.campaign.cleaner_timeout_s;
+  request.tail_lines = ex.campaign.output_tail_lines;
+  return request;
+}
+
+bool CampaignContext::conclude(EpisodeRecord& e, std::int64_t attempt_id,
+                               const std::filesystem::path& dir, const EpisodeResult& result) {
+  bool final = result.status != RunStatus::kInterrupted;
+  if (final && is_infrastructure_failure(result.status) && e.infrastructure_failures < retries) {
+    final = false;  // re-run with the same seed and variance
+    ++e.infrastructure_failures;
+  }
+  archive.finish_attempt(e, attempt_id, result, final, dir / "episode.db", o.ingest);
+  std::lock_guard lock(mutex);
+  progress.attempt_finished(result, final);
+  if (result.cleaners_ok) {
+    consecutive_cleaner_failures = 0;
+  } else if (++consecutive_cleaner_failures >= ex.campaign.max_cleaner_failures) {
+    summary.stopped_by_cleaners = true;
+    summary.stop_reason = std::to_string(consecutive_cleaner_failures) +
+                          " consecutive cleaner failures (last: " + result.cleaner_failure +
+                          "); stopping rather than running on a dirty environment";
+    stop_pool = true;
+  }
+  return final;
+}
+
+}  // namespace autoexp::experimenter::internal

@@ -1,0 +1,106 @@
+// The local backend: `jobs` runner threads take the campaign's unfinished episodes in index
+// order and run them on this machine.
+#include <signal.h>
+
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <thread>
+
+#include "experimenter/internal/campaign_context.h"
+#include "experimenter/signals.h"
+#include "experimenter/worker_process.h"
+
+namespace autoexp::experimenter::internal {
+
+namespace {
+
+// Kills what a killed supervisor left behind, before its episodes run again.
+void kill_stale_groups(const std::vector<int>& groups) {
+  for (int pgid : groups)
+    if (process_group_alive(pgid)) ::kill(-pgid, SIGKILL);
+}
+
+}  // namespace
+
+void run_local_pool(CampaignContext& ctx) {
+  kill_stale_groups(ctx.archive.recover_interrupted(ctx.campaign.id));
+  std::deque<EpisodeRecord> queue;
+  for (auto& e : ctx.archive.unfinished_episodes(ctx.campaign.id)) queue.push_back(std::move(e));
+  std::condition_variable changed;
+  int running_threads = 0;
+  std::atomic<bool> runner_stop{false};  // tells running episodes to tear down
+  std::exception_ptr fatal;              // an I/O error stops the campaign and is rethrown
+
+  // One episode: attempts until it is final (retries) or the campaign stops.
+  const auto run_one = [&](EpisodeRecord e) {
+    int attempt = e.attempts;
+    for (;;) {
+      ++attempt;
+      const auto dir = ctx.episode_dir(e.index, attempt);
+      std::error_code ec;
+      std::filesystem::remove_all(dir, ec);  // fresh and empty, whatever an earlier run left
+      const std::int64_t attempt_id = ctx.archive.begin_attempt(e, attempt, dir);
+      EpisodeRequest request = ctx.request_for(e, dir);
+      request.stop = &runner_stop;
+      std::vector<int> live;
+      request.on_process_groups = [&](const std::vector<int>& groups) {
+        for (int g : live) unregister_process_group(g);
+        for (int g : groups) register_process_group(g);
+        live = groups;
+        ctx.archive.set_process_groups(attempt_id, groups);
+      };
+      const EpisodeResult result = run_episode(request);
+      for (int g : live) unregister_process_group(g);
+      const bool final = ctx.conclude(e, attempt_id, dir, result);
+      changed.notify_all();
+      if (final || result.status == RunStatus::kInterrupted || ctx.should_stop()) return;
+    }
+  };
+
+  std::vector<std::thread> threads;
+  for (int j = 0; j < ctx.jobs; ++j) {
+    {
+      std::lock_guard lock(ctx.mutex);
+      ++running_threads;
+    }
+    threads.emplace_back([&] {
+      for (;;) {
+        EpisodeRecord e;
+        {
+          std::lock_guard lock(ctx.mutex);
+          if (queue.empty() || ctx.should_stop()) break;
+          e = std::move(queue.front());
+          queue.pop_front();
+          ++ctx.summary.episodes_run;
+        }
+        try {
+          run_one(std::move(e));
+        } catch (...) {
+          std::lock_guard lock(ctx.mutex);
+          if (!fatal) fatal = std::current_exception();
+          ctx.stop_pool = true;
+          break;
+        }
+      }
+      std::lock_guard lock(ctx.mutex);
+      --running_threads;
+      changed.notify_all();
+    });
+  }
+
+  // This thread watches for stop requests and reports progress.
+  {
+    std::unique_lock lock(ctx.mutex);
+    while (running_threads > 0) {
+      changed.wait_for(lock, std::chrono::milliseconds(200));
+      if (ctx.should_stop()) runner_stop = true;
+      if (ctx.o.progress)
+        if (auto line = ctx.progress.line_due()) ctx.o.progress(*line);
+    }
+  }
+  for (auto& t : threads) t.join();
+  if (fatal) std::rethrow_exception(fatal);
+}
+
+}  // namespace autoexp::experimenter::internal
