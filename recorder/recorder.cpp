@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "recorder/error.h"
+#include "recorder/export.h"
 #include "recorder/internal/episode_writer.h"
 #include "recorder/internal/event_queue.h"
 #include "recorder/internal/sqlite.h"
@@ -192,11 +193,27 @@ void Recorder::flush() {
   future.get();
 }
 
+void Recorder::export_files(const std::filesystem::path& directory) {
+  flush();
+  std::error_code ec;
+  std::filesystem::create_directories(directory, ec);
+  if (ec) throw RecorderError(directory.string(), "cannot create directory: " + ec.message());
+  const auto db = internal::open_database(options_.episode_db, internal::OpenMode::kReadOnly);
+  const auto episodes = list_episodes(db.get());
+  const EpisodeData data = load_episode(db.get(), episodes.back().id);
+  write_text_file(directory / "episode.owl", export_owl(data));
+  write_text_file(directory / "episode.dot", export_dot(data));
+  write_text_file(directory / "tf.json", export_tf_json(data));
+  write_text_file(directory / "logged_designators.json", export_designators_json(data));
+}
+
 // ---------------------------------------------------------------------------------------
 // Recorder: the task tree
 
 ContextScope Recorder::begin_context(std::string_view task_type, std::string_view owl_class) {
-  if (task_type.empty()) throw std::invalid_argument("begin_context: empty task type");
+  if (task_type.empty() || owl_class.empty()) {
+    throw std::invalid_argument("begin_context: empty task type or class");
+  }
   check_running();
   const std::int64_t id = next_context_++;
   std::int64_t parent = 0;
@@ -283,6 +300,7 @@ Recorder::Open& Recorder::open_context(ContextId context) {
 
 void Recorder::annotate(ContextId context, ParameterKind kind, std::string_view name,
                         ValueArg value) {
+  if (name.empty()) throw std::invalid_argument("annotate: empty parameter name");
   open_context(context);
   push(internal::Event{{sim_now(), wall_now()},
                        internal::Parameter{context.value, next_parameter_++, next_context_ - 1,
@@ -295,6 +313,9 @@ void Recorder::rtp(std::string_view name, ValueArg value) {
 
 DesignatorId Recorder::add_designator(ContextId context, nlohmann::json body,
                                       std::string_view purpose, std::string_view owl_class) {
+  if (purpose.empty() || owl_class.empty()) {
+    throw std::invalid_argument("add_designator: empty purpose or class");
+  }
   open_context(context);
   const internal::Stamp stamp{sim_now(), wall_now()};
   const std::int64_t id = next_designator_++;
@@ -306,6 +327,7 @@ DesignatorId Recorder::add_designator(ContextId context, nlohmann::json body,
 
 void Recorder::use_designator(ContextId context, DesignatorId designator,
                               std::string_view purpose) {
+  if (purpose.empty()) throw std::invalid_argument("use_designator: empty purpose");
   open_context(context);
   if (designator.value < 1 || designator.value >= next_designator_) {
     throw std::logic_error("Recorder: unknown designator " + std::to_string(designator.value));
@@ -362,6 +384,9 @@ void Recorder::rethrow_failure(ContextId context, FailureId failure) {
 
 void Recorder::add_object(ContextId context, std::string_view name, std::string_view object_type,
                           std::string_view purpose, nlohmann::json properties) {
+  if (purpose.empty() || object_type.empty()) {
+    throw std::invalid_argument("add_object: empty purpose or object type");
+  }
   open_context(context);
   push(internal::Event{
       {sim_now(), wall_now()},

@@ -192,6 +192,10 @@ class Recorder {
   /// Blocks until everything recorded so far is committed; rethrows writer errors.
   void flush();
 
+  /// export-planlog: flushes, then writes episode.owl, episode.dot, tf.json and
+  /// logged_designators.json of the current memory into `directory` (created if missing).
+  void export_files(const std::filesystem::path& directory);
+
   /// Ends open contexts ("Aborted"), marks the memory complete, commits, stops the writer
   /// and closes the file. Idempotent; recording calls afterwards throw std::logic_error.
   void finish();
