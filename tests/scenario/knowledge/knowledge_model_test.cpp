@@ -24,7 +24,7 @@ struct DataDeleter {
 
 }  // namespace
 
-TEST_CASE("the semantic map matches the kitchen model", "[knowledge][model]") {
+TEST_CASE("knowledge: the semantic map matches the kitchen model", "[knowledge][model]") {
   const KnowledgeBase kb = KnowledgeBase::load(KnowledgeBase::default_dir());
   const std::string path = std::string(autoexp::kSourceDir) + "/scenario/models/kitchen.xml";
   char error[1000] = "";

@@ -52,7 +52,7 @@ std::string load_error(const fs::path& dir) {
 
 }  // namespace
 
-TEST_CASE("meal preferences are those of thesis Table 1.1a", "[knowledge]") {
+TEST_CASE("knowledge: meal preferences are those of thesis Table 1.1a", "[knowledge]") {
   CHECK(kb().day_type("wednesday") == "workday");
   CHECK(kb().day_type("sunday") == "weekend");
   CHECK(kb().preference("mary", "wednesday", "breakfast").dishes ==
@@ -66,7 +66,7 @@ TEST_CASE("meal preferences are those of thesis Table 1.1a", "[knowledge]") {
   CHECK_THROWS_AS(kb().day_type("someday"), std::out_of_range);
 }
 
-TEST_CASE("tableware per dish is thesis Table 1.1b", "[knowledge]") {
+TEST_CASE("knowledge: tableware per dish is thesis Table 1.1b", "[knowledge]") {
   CHECK(kb().tableware("muesli") ==
         std::vector<std::string>{"bowl", "spoon", "muesli_box", "milk_box"});
   CHECK(kb().tableware("bread") == std::vector<std::string>{"plate", "butter_knife"});
@@ -78,7 +78,7 @@ TEST_CASE("tableware per dish is thesis Table 1.1b", "[knowledge]") {
         std::vector<std::string>{"bowl", "spoon", "muesli_box", "milk_box", "cup"});
 }
 
-TEST_CASE("Mary's Wednesday breakfast gives the places of thesis Table 7.1", "[knowledge]") {
+TEST_CASE("knowledge: Mary's Wednesday breakfast gives the places of thesis Table 7.1", "[knowledge]") {
   const auto objects = kb().objects_for("mary", "wednesday", "breakfast");
   REQUIRE(objects == std::vector<std::string>{"plate", "butter_knife", "cup"});
   CHECK(kb().seat_places("plate") == std::vector<std::string>{"center"});
@@ -98,7 +98,7 @@ TEST_CASE("Mary's Wednesday breakfast gives the places of thesis Table 7.1", "[k
   CHECK_THROWS_AS(kb().seat_region_box({"upstairs"}), std::out_of_range);
 }
 
-TEST_CASE("possible residence locations come in priority order", "[knowledge]") {
+TEST_CASE("knowledge: possible residence locations come in priority order", "[knowledge]") {
   // perishable items reside in the fridge (category rule)
   const auto milk = kb().possible_residence_locations("milk_box");
   REQUIRE(milk.size() >= 3);
@@ -124,7 +124,7 @@ TEST_CASE("possible residence locations come in priority order", "[knowledge]") 
   CHECK_FALSE(kb().is_usual_location("plate", "fridge_top_shelf"));
 }
 
-TEST_CASE("containers say how they open", "[knowledge]") {
+TEST_CASE("knowledge: containers say how they open", "[knowledge]") {
   const auto& drawer = kb().container("drawer_sink_top");
   CHECK(drawer.kind == autoexp::scenario::Container::Kind::kPrismatic);
   CHECK(drawer.joint == "drawer_sink_top_joint");
@@ -139,7 +139,7 @@ TEST_CASE("containers say how they open", "[knowledge]") {
   CHECK(kb().seat_number("mary") == 1);
 }
 
-TEST_CASE("object types carry properties and grasps", "[knowledge]") {
+TEST_CASE("knowledge: object types carry properties and grasps", "[knowledge]") {
   const auto& cup = kb().object_type("cup");
   CHECK(cup.label == "Cup");
   CHECK(cup.category == "tableware");
@@ -153,7 +153,7 @@ TEST_CASE("object types carry properties and grasps", "[knowledge]") {
   }
 }
 
-TEST_CASE("the sampler states the thesis's rules", "[knowledge]") {
+TEST_CASE("knowledge: the sampler states the thesis's rules", "[knowledge]") {
   const auto& s = kb().sampler_rules();
   CHECK(s.meet_probability_workday == Approx(0.2));
   CHECK(s.meet_probability_weekend == Approx(0.5));
@@ -161,7 +161,7 @@ TEST_CASE("the sampler states the thesis's rules", "[knowledge]") {
   CHECK(s.never_together[0] == std::make_pair(std::string("workday"), std::string("lunch")));
 }
 
-TEST_CASE("bad knowledge files are reported with file, line and column", "[knowledge]") {
+TEST_CASE("knowledge: bad knowledge files are reported with file, line and column", "[knowledge]") {
   SECTION("unknown field") {
     const auto dir = copy_knowledge("unknown_field");
     replace_in(dir / "objects.yaml", "    shape: cylinder\n", "    shape: cylinder\n    shap: x\n");
