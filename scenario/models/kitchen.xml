@@ -155,7 +155,7 @@
       <geom name="dishwasher_rack" type="box" pos="-0.3 2.18 0.395" size="0.27 0.25 0.005" rgba="0.6 0.62 0.66 1"/>
       <site name="dishwasher_rack_surface" class="region" pos="-0.3 2.18 0.4" size="0.25 0.22 0.002"/>
       <body name="dishwasher_door" pos="-0.3 1.89 0.11" childclass="articulated">
-        <joint name="dishwasher_door_joint" type="hinge" axis="1 0 0" range="0 1.5708" damping="3" frictionloss="12" armature="0.3"/>
+        <joint name="dishwasher_door_joint" type="hinge" axis="1 0 0" range="0 1.5708" damping="3" frictionloss="12" armature="0.3" stiffness="4" springref="0"/>
         <geom name="dishwasher_door_panel" type="box" pos="0 0 0.35" size="0.29 0.01 0.35" rgba="0.78 0.79 0.8 1"/>
         <geom name="dishwasher_door_handle" type="box" pos="0 -0.04 0.663" size="0.15 0.008 0.008" rgba="0.25 0.25 0.27 1"/>
         <geom name="dishwasher_door_handle_post_w" type="box" pos="-0.14 -0.0225 0.663" size="0.006 0.0125 0.006" class="articulated_decor" rgba="0.25 0.25 0.27 1"/>

@@ -202,7 +202,7 @@ w('      ' + box("dishwasher_back_panel", (-0.59, 2.45, 0.12), (-0.01, 2.46, ZT 
 w('      ' + box("dishwasher_rack", (-0.57, 1.93, 0.39), (-0.03, 2.43, 0.40), rgba="0.6 0.62 0.66 1"))
 w('      ' + region("dishwasher_rack_surface", (-0.55, 1.96), (-0.05, 2.4), 0.40))
 w('      <body name="dishwasher_door" pos="-0.3 1.89 0.11" childclass="articulated">')
-w('        <joint name="dishwasher_door_joint" type="hinge" axis="1 0 0" range="0 1.5708" damping="3" frictionloss="12" armature="0.3"/>')
+w('        <joint name="dishwasher_door_joint" type="hinge" axis="1 0 0" range="0 1.5708" damping="3" frictionloss="12" armature="0.3" stiffness="4" springref="0"/>')
 w('        ' + box("dishwasher_door_panel", (-0.29, -0.01, 0.0), (0.29, 0.01, 0.70), rgba=STEEL))
 w('        ' + box("dishwasher_door_handle", (-0.15, -0.048, 0.655), (0.15, -0.032, 0.671), rgba=HANDLE))
 w('        ' + box("dishwasher_door_handle_post_w", (-0.146, -0.035, 0.657), (-0.134, -0.01, 0.669), cls="articulated_decor", rgba=HANDLE))
