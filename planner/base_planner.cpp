@@ -1,0 +1,162 @@
+// SE(2) base planning with MuJoCo collision checks.
+#include "planner/base_planner.h"
+
+#include <fmt/format.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "planner/internal/seeded_sampler.h"
+#include "planner/internal/shortcut.h"
+
+namespace autoexp::planner {
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+BasePlanner::BasePlanner(PlanningScene& scene) : scene_(scene) {
+  // Extent of static, non-robot, non-plane geometry (walls bound the room).
+  const mjModel* m = scene.model();
+  const mjData* d = scene.data();
+  double lo[2] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+  double hi[2] = {std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest()};
+  bool any = false;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int body = m->geom_bodyid[g];
+    if (scene.robot().is_robot_body(body) || m->geom_type[g] == mjGEOM_PLANE) continue;
+    if (m->body_weldid[body] != 0) continue;  // moves: not part of the room's outline
+    // Boxes: exact world-axis half extents |R|·size; other shapes: the bounding sphere.
+    for (int k = 0; k < 2; ++k) {
+      double half = m->geom_rbound[g];
+      if (m->geom_type[g] == mjGEOM_BOX) {
+        half = 0.0;
+        for (int c = 0; c < 3; ++c)
+          half += std::abs(d->geom_xmat[9 * g + 3 * k + c]) * m->geom_size[3 * g + c];
+      }
+      lo[k] = std::min(lo[k], d->geom_xpos[3 * g + k] - half);
+      hi[k] = std::max(hi[k], d->geom_xpos[3 * g + k] + half);
+    }
+    any = true;
+  }
+  if (any) bounds_ = PlanarBounds{lo[0], hi[0], lo[1], hi[1]};
+}
+
+bool BasePlanner::blocked(const BasePose& pose, double padding) {
+  PlanningScene::StateScope state_scope(scene_);
+  const double saved = scene_.set_padding(padding);
+  scene_.set_base(pose);
+  const bool hit = scene_.in_collision();
+  scene_.set_padding(saved);
+  return hit;
+}
+
+BasePlanResult BasePlanner::plan(const BasePose& start, const BasePose& goal,
+                                 const BasePlannerOptions& options) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  BasePlanResult result;
+  PlanningScene::StateScope state_scope(scene_);
+  const std::size_t checks_before = scene_.check_count();
+  const double saved_padding = scene_.set_padding(options.padding);
+  auto done = [&](MotionStatus status, std::string detail) {
+    result.status = status;
+    result.detail = std::move(detail);
+    result.checks = scene_.check_count() - checks_before;
+    scene_.set_padding(saved_padding);
+    scene_.set_base(start);
+    return result;
+  };
+  auto describe = [&](const BasePose& pose) {
+    scene_.set_base(pose);
+    const auto hits = scene_.collisions();
+    return hits.empty() ? std::string("blocked")
+                        : fmt::format("{} touches {}", hits[0].body1, hits[0].body2);
+  };
+
+  if (goal.x < bounds_.x_min || goal.x > bounds_.x_max || goal.y < bounds_.y_min ||
+      goal.y > bounds_.y_max) {
+    result.goal_blocked = true;
+    return done(MotionStatus::kPlanningFailed,
+                fmt::format("goal ({:.2f}, {:.2f}) outside the map", goal.x, goal.y));
+  }
+  scene_.set_base(start);
+  if (scene_.in_collision()) {
+    // A start just inside the padding (parked close to a counter) is planned from with the
+    // padding relaxed; a start that really collides is reported.
+    scene_.set_padding(0.0);
+    if (scene_.in_collision())
+      return done(MotionStatus::kPlanningFailed, "start in collision: " + describe(start));
+  }
+  scene_.set_base(goal);
+  if (scene_.in_collision()) {
+    result.goal_blocked = true;
+    return done(MotionStatus::kPlanningFailed, "goal blocked: " + describe(goal));
+  }
+
+  auto space = std::make_shared<ob::SE2StateSpace>();
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, std::min(bounds_.x_min, start.x));
+  bounds.setHigh(0, std::max(bounds_.x_max, start.x));
+  bounds.setLow(1, std::min(bounds_.y_min, start.y));
+  bounds.setHigh(1, std::max(bounds_.y_max, start.y));
+  space->setBounds(bounds);
+  space->setStateSamplerAllocator(internal::seeded_sampler_allocator(options.seed));
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([&](const ob::State* state) {
+    const auto* s = state->as<ob::SE2StateSpace::StateType>();
+    scene_.set_base(BasePose{s->getX(), s->getY(), s->getYaw()});
+    return !scene_.in_collision();
+  });
+  si->setStateValidityCheckingResolution(options.resolution);
+  si->setup();
+
+  ob::ScopedState<ob::SE2StateSpace> s(space);
+  ob::ScopedState<ob::SE2StateSpace> g(space);
+  s->setXY(start.x, start.y);
+  s->setYaw(wrap_angle(start.yaw));
+  g->setXY(goal.x, goal.y);
+  g->setYaw(wrap_angle(goal.yaw));
+
+  std::vector<const ob::State*> states;
+  og::PathGeometric* path = nullptr;
+  std::shared_ptr<ob::ProblemDefinition> pdef;
+  if (options.try_straight_line && si->checkMotion(s.get(), g.get())) {
+    result.straight_line = true;
+    states = {s.get(), g.get()};
+  } else {
+    pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setStartAndGoalStates(s, g);
+    auto rrt = std::make_shared<og::RRTConnect>(si);
+    rrt->setProblemDefinition(pdef);
+    rrt->setup();
+    ob::IterationTerminationCondition iterations(options.max_iterations);
+    const ob::PlannerStatus status = rrt->solve(iterations);
+    result.iterations = iterations.getTimesCalled();
+    if (status != ob::PlannerStatus::EXACT_SOLUTION)
+      return done(MotionStatus::kPlanningFailed,
+                  fmt::format("no path within {} RRTConnect iterations", options.max_iterations));
+    path = pdef->getSolutionPath()->as<og::PathGeometric>();
+    Rng rng(stream_seed(options.seed, "shortcut"));
+    internal::shortcut_path(si, *path, rng, options.shortcut_iterations);
+    states.assign(path->getStates().begin(), path->getStates().end());
+  }
+
+  // Unwrap yaw along the path, starting from the stored (possibly multi-turn) start yaw.
+  double yaw = start.yaw;
+  double previous = wrap_angle(start.yaw);
+  for (const ob::State* state : states) {
+    const auto* p = state->as<ob::SE2StateSpace::StateType>();
+    yaw += wrap_angle(p->getYaw() - previous);
+    previous = p->getYaw();
+    result.path.push_back(BasePose{p->getX(), p->getY(), yaw});
+  }
+  return done(MotionStatus::kSuccess, "");
+}
+
+}  // namespace autoexp::planner

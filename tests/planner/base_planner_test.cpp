@@ -1,0 +1,91 @@
+// Tests of planner/base_planner.h: paths around the concave corner, blocked goals,
+// determinism.
+#include "planner/base_planner.h"
+
+#include <catch2/catch.hpp>
+
+#include "fixture.h"
+
+using namespace autoexp::planner;
+
+namespace {
+
+// Re-checks a base path at 1 cm / 0.01 rad steps with the given padding.
+bool path_free(PlanningScene& scene, const std::vector<BasePose>& path, double padding) {
+  const double saved = scene.set_padding(padding);
+  bool free = true;
+  for (std::size_t i = 0; free && i + 1 < path.size(); ++i) {
+    const BasePose& a = path[i];
+    const BasePose& b = path[i + 1];
+    const double span =
+        std::max(std::hypot(b.x - a.x, b.y - a.y) / 0.01, std::abs(b.yaw - a.yaw) / 0.01);
+    const int n = std::max(1, static_cast<int>(std::ceil(span)));
+    for (int k = 0; free && k <= n; ++k) {
+      const double f = static_cast<double>(k) / n;
+      scene.set_base(
+          BasePose{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.yaw + f * (b.yaw - a.yaw)});
+      free = !scene.in_collision();
+    }
+  }
+  scene.set_padding(saved);
+  return free;
+}
+
+}  // namespace
+
+TEST_CASE("the base plans around the pantry's concave corner", "[base]") {
+  testing::Kitchen k;
+  BasePlanner planner(k.scene);
+  CHECK(planner.bounds().x_min == Approx(-3.1).margin(0.05));
+  CHECK(planner.bounds().y_max == Approx(3.1).margin(0.05));
+  const BasePose start{2.2, -0.3, 0.0};
+  const BasePose goal{0.0, 2.3, M_PI / 2};
+  const BasePlanResult r = planner.plan(start, goal);
+  INFO(r.detail);
+  REQUIRE(r.status == MotionStatus::kSuccess);
+  CHECK_FALSE(r.straight_line);
+  REQUIRE(r.path.size() >= 3);
+  CHECK(r.path.front().x == start.x);
+  CHECK(r.path.back().x == Approx(goal.x));
+  CHECK(r.path.back().yaw == Approx(goal.yaw));
+  CHECK(path_free(k.scene, r.path, 0.0));
+  // Every vertex stays out of the pantry block (x > 0.8 and y > 0.8).
+  for (const auto& p : r.path) CHECK_FALSE((p.x > 0.5 && p.y > 0.5));
+}
+
+TEST_CASE("a blocked or unreachable goal is reported, not approached", "[base]") {
+  testing::Kitchen k;
+  BasePlanner planner(k.scene);
+  const BasePlanResult inside = planner.plan(BasePose{0, 0, 0}, BasePose{0.0, -2.6, 0.0});
+  CHECK(inside.status == MotionStatus::kPlanningFailed);
+  CHECK(inside.goal_blocked);
+  CHECK_THAT(inside.detail, Catch::Contains("goal blocked") && Catch::Contains("counter"));
+  const BasePlanResult outside = planner.plan(BasePose{0, 0, 0}, BasePose{9.0, 0.0, 0.0});
+  CHECK(outside.goal_blocked);
+  // Inside the pantry block: free space exists nowhere near, the goal collides.
+  const BasePlanResult pantry = planner.plan(BasePose{0, 0, 0}, BasePose{2.0, 2.0, 0.0});
+  CHECK(pantry.goal_blocked);
+}
+
+TEST_CASE("base plans are deterministic per seed and keep yaw continuous", "[base]") {
+  testing::Kitchen k;
+  k.place_base(2.2, -0.3, 4 * M_PI);  // two full turns already on the yaw joint
+  BasePlanner planner(k.scene);
+  BasePlannerOptions options;
+  options.seed = 3;
+  const BasePlanResult a =
+      planner.plan(BasePose{2.2, -0.3, 4 * M_PI}, BasePose{-0.2, 2.2, 0.5}, options);
+  const BasePlanResult b =
+      planner.plan(BasePose{2.2, -0.3, 4 * M_PI}, BasePose{-0.2, 2.2, 0.5}, options);
+  REQUIRE(a.status == MotionStatus::kSuccess);
+  REQUIRE(a.path.size() == b.path.size());
+  for (std::size_t i = 0; i < a.path.size(); ++i) {
+    CHECK(a.path[i].x == b.path[i].x);
+    CHECK(a.path[i].y == b.path[i].y);
+    CHECK(a.path[i].yaw == b.path[i].yaw);
+  }
+  CHECK(a.path.front().yaw == Approx(4 * M_PI));
+  CHECK(wrap_angle(a.path.back().yaw) == Approx(0.5));
+  for (std::size_t i = 0; i + 1 < a.path.size(); ++i)
+    CHECK(std::abs(a.path[i + 1].yaw - a.path[i].yaw) <= M_PI + 1e-9);
+}
