@@ -30,7 +30,19 @@ BasePlanner::BasePlanner(PlanningScene& scene) : scene_(scene) {
   bool any = false;
   for (int g = 0; g < m->ngeom; ++g) {
     const int body = m->geom_bodyid[g];
-    if (scene.robot().is_robot_body(body) || m->geom_type[g] == mjGEOM_PLANE) continue;
+    if (scene.robot().is_robot_body(body)) continue;
+    if (m->geom_type[g] == mjGEOM_PLANE) {
+      // A wall plane (horizontal normal n pointing into the room) bounds one side.
+      const double nx = d->geom_xmat[9 * g + 2];
+      const double ny = d->geom_xmat[9 * g + 5];
+      const double* p = d->geom_xpos + 3 * g;
+      if (nx > 0.9) lo[0] = std::min(lo[0], p[0]);
+      if (nx < -0.9) hi[0] = std::max(hi[0], p[0]);
+      if (ny > 0.9) lo[1] = std::min(lo[1], p[1]);
+      if (ny < -0.9) hi[1] = std::max(hi[1], p[1]);
+      any = any || std::abs(nx) > 0.9 || std::abs(ny) > 0.9;
+      continue;
+    }
     if (m->body_weldid[body] != 0) continue;  // moves: not part of the room's outline
     // Boxes: exact world-axis half extents |R|·size; other shapes: the bounding sphere.
     for (int k = 0; k < 2; ++k) {

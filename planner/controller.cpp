@@ -207,8 +207,7 @@ ExecutionResult Controller::follow_base(const Trajectory& trajectory,
 }
 
 void Controller::set_gripper(int arm, double opening) {
-  for (const JointRef& f : robot_.arm(arm).fingers)
-    if (f.actuator >= 0) physics_.data->ctrl[f.actuator] = opening;
+  for (int actuator : robot_.arm(arm).gripper_actuators) physics_.data->ctrl[actuator] = opening;
 }
 
 Eigen::VectorXd Controller::wait_gripper(int arm, double timeout) {

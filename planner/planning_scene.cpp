@@ -29,6 +29,10 @@ PlanningScene::PlanningScene(const mjModel* world, const RobotConfig& robot,
   ignored_.assign(static_cast<std::size_t>(m->nbody), 0);
   attached_arm_.assign(static_cast<std::size_t>(m->nbody), -1);
   allowed_self_.assign(static_cast<std::size_t>(m->nbody * m->nbody), 0);
+  floor_plane_.assign(static_cast<std::size_t>(m->ngeom), 0);
+  mj_kinematics(m, data_.get());
+  for (int g = 0; g < m->ngeom; ++g)
+    if (m->geom_type[g] == mjGEOM_PLANE && data_->geom_xmat[9 * g + 8] > 0.9) floor_plane_[g] = 1;
   apply_masks();
 
   // Robot link pairs that touch in the reference configuration are neighbours by design
@@ -56,7 +60,9 @@ void PlanningScene::apply_masks() {
     const int body = m->geom_bodyid[g];
     const bool collidable = original_contype_[g] != 0 || original_conaffinity_[g] != 0;
     bool robot_like = robot_.is_robot_body(body) || attached_arm_[body] >= 0;
-    bool enabled = collidable && m->geom_type[g] != mjGEOM_PLANE;
+    // The floor (a plane facing up) never counts; walls modelled as planes do.
+    const bool floor = m->geom_type[g] == mjGEOM_PLANE && floor_plane_[static_cast<std::size_t>(g)];
+    bool enabled = collidable && !floor;
     for (const auto& [name, object] : objects_)
       if (object.body == body && object.state == ObjectState::kAbsent) enabled = false;
     if (!enabled) {
@@ -272,7 +278,14 @@ bool PlanningScene::counts(const mjContact& contact) const {
   const bool robot2 = robot_.is_robot_body(b2);
   const int arm1 = attached_arm_[b1];
   const int arm2 = attached_arm_[b2];
-  if (robot1 && robot2) return allowed_self_[static_cast<std::size_t>(b1 * m->nbody + b2)] == 0;
+  if (robot1 && robot2) {
+    // Self-collision: links of one arm are kept apart by its joint limits; other robot
+    // pairs count when they really penetrate (no padding) and do not touch by design.
+    const int arm_a = robot_.arm_of_body(b1);
+    if (arm_a >= 0 && arm_a == robot_.arm_of_body(b2)) return false;
+    if (contact.dist >= 0.0) return false;
+    return allowed_self_[static_cast<std::size_t>(b1 * m->nbody + b2)] == 0;
+  }
   // An attached object may touch the hand holding it (and another object in that hand).
   auto in_hand = [&](int arm, int body) {
     if (attached_arm_[body] == arm) return true;

@@ -159,6 +159,7 @@ class PlanningScene {
   std::vector<int> ignored_;        ///< per body: number of scopes ignoring it
   std::vector<int> attached_arm_;   ///< per body: arm it is attached to, -1
   std::vector<char> allowed_self_;  ///< nbody×nbody robot pairs touching at qpos0
+  std::vector<char> floor_plane_;   ///< per geom: an upward-facing plane (ignored)
   std::size_t checks_ = 0;
 };
 

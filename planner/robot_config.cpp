@@ -181,8 +181,8 @@ RobotConfig load_robot_config(const std::string& path) {
         r.fail(a, field + ".park", "expected one value per joint");
       if (!arm.carry.empty() && arm.carry.size() != arm.joints.size())
         r.fail(a, field + ".carry", "expected one value per joint");
-      if (arm.gripper.actuators.size() != arm.gripper.joints.size())
-        r.fail(a, field + ".gripper.actuators", "expected one actuator per finger joint");
+      if (!arm.gripper.joints.empty() && arm.gripper.actuators.empty())
+        r.fail(a, field + ".gripper.actuators", "expected at least one actuator");
       config.arms.push_back(std::move(arm));
     }
   }

@@ -38,10 +38,11 @@ struct HeadConfig {
   std::string camera;        ///< camera looking along the tilt link's +x axis
 };
 
-/// A two-finger gripper: each finger a slide joint with a position actuator; ctrl 0 = closed.
+/// A two-finger gripper: finger slide joints (coupled or not) driven by one or more position
+/// actuators whose ctrl is the finger opening; ctrl 0 = closed.
 struct GripperConfig {
-  std::vector<std::string> joints;     ///< finger joints
-  std::vector<std::string> actuators;  ///< finger position actuators, same order
+  std::vector<std::string> joints;     ///< finger joints (read to know how far it is open)
+  std::vector<std::string> actuators;  ///< position actuators (all get the same ctrl)
   std::vector<std::string> bodies;     ///< finger bodies whose contacts count as "touching"
   double open = 0.045;                 ///< ctrl of each finger when open, m
   double closed = 0.0;                 ///< ctrl of each finger when closing on an object, m

@@ -73,8 +73,12 @@ RobotModel::RobotModel(const mjModel* m, RobotConfig config) : config_(std::move
       arm.joints.push_back(resolve_joint(m, ac.joints[j], ac.actuators.at(j),
                                          fmt::format("{}.joints[{}]", field, j)));
     for (std::size_t j = 0; j < ac.gripper.joints.size(); ++j)
-      arm.fingers.push_back(resolve_joint(m, ac.gripper.joints[j], ac.gripper.actuators.at(j),
+      arm.fingers.push_back(resolve_joint(m, ac.gripper.joints[j], "",
                                           fmt::format("{}.gripper.joints[{}]", field, j)));
+    for (std::size_t j = 0; j < ac.gripper.actuators.size(); ++j)
+      arm.gripper_actuators.push_back(
+          require_id(m, mjOBJ_ACTUATOR, ac.gripper.actuators[j],
+                     fmt::format("{}.gripper.actuators[{}]", field, j)));
     for (const auto& body : ac.gripper.bodies)
       arm.finger_bodies.push_back(require_id(m, mjOBJ_BODY, body, field + ".gripper.bodies"));
     arm.tcp_site = require_id(m, mjOBJ_SITE, ac.tcp_site, field + ".tcp_site");
@@ -93,6 +97,15 @@ RobotModel::RobotModel(const mjModel* m, RobotConfig config) : config_(std::move
     for (Eigen::Index j = 0; j < n && j < static_cast<Eigen::Index>(ac.park.size()); ++j)
       arm.park[j] = ac.park[static_cast<std::size_t>(j)];
     arm.carry = arm.park;
+    // Speed limits: the configured cap, lowered by the model's vmax_<joint> numerics.
+    arm.max_velocity = Eigen::VectorXd::Constant(n, ac.max_velocity);
+    arm.max_acceleration = Eigen::VectorXd::Constant(n, ac.max_acceleration);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const std::string numeric = "vmax_" + ac.joints[static_cast<std::size_t>(j)];
+      const int id = mj_name2id(m, mjOBJ_NUMERIC, numeric.c_str());
+      if (id >= 0 && m->numeric_size[id] >= 1)
+        arm.max_velocity[j] = std::min(arm.max_velocity[j], m->numeric_data[m->numeric_adr[id]]);
+    }
     for (Eigen::Index j = 0; j < n && j < static_cast<Eigen::Index>(ac.carry.size()); ++j)
       arm.carry[j] = ac.carry[static_cast<std::size_t>(j)];
     // TCP relative to the hand body, from the model's static offsets along the chain.
@@ -109,6 +122,13 @@ RobotModel::RobotModel(const mjModel* m, RobotConfig config) : config_(std::move
     }
     arm.hand_to_tcp = hand_to_tcp;
     arms_.push_back(std::move(arm));
+  }
+
+  arm_of_body_.assign(static_cast<std::size_t>(m->nbody), -1);
+  for (std::size_t i = 0; i < arms_.size(); ++i) {
+    const int first = m->jnt_bodyid[arms_[i].joints.front().joint];
+    for (int b = 0; b < m->nbody; ++b)
+      if (in_subtree(m, b, first)) arm_of_body_[static_cast<std::size_t>(b)] = static_cast<int>(i);
   }
 
   // Every robot dof except the base's: these get gravity compensation.

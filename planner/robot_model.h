@@ -27,7 +27,8 @@ struct JointRef {
 /// A resolved arm.
 struct ArmModel {
   std::vector<JointRef> joints;
-  std::vector<JointRef> fingers;
+  std::vector<JointRef> fingers;       ///< finger joints (actuator -1: see gripper_actuators)
+  std::vector<int> gripper_actuators;  ///< position actuators of the fingers
   std::vector<int> finger_bodies;
   std::vector<int> hand_bodies;  ///< the hand body and every body below it
   int tcp_site = -1;
@@ -35,6 +36,8 @@ struct ArmModel {
   int grasp_weld = -1;  ///< equality id, -1 if the arm cannot weld
   Eigen::VectorXd park;
   Eigen::VectorXd carry;
+  Eigen::VectorXd max_velocity;         ///< rad/s per joint
+  Eigen::VectorXd max_acceleration;     ///< rad/s² per joint
   Pose hand_to_tcp = Pose::Identity();  ///< TCP site pose in the hand body frame (T_W^T)
 };
 
@@ -67,6 +70,8 @@ class RobotModel {
 
   /// True for the root body and every body below it.
   bool is_robot_body(int body) const { return robot_body_[static_cast<std::size_t>(body)] != 0; }
+  /// The arm whose chain (from its first joint's body down) holds `body`, or -1.
+  int arm_of_body(int body) const { return arm_of_body_[static_cast<std::size_t>(body)]; }
   /// Dof addresses of every robot joint except the base (torso, arms, head, fingers).
   const std::vector<int>& actuated_dofs() const { return actuated_dofs_; }
 
@@ -94,6 +99,7 @@ class RobotModel {
   int head_camera_ = -1;
   int root_body_ = -1;
   std::vector<char> robot_body_;
+  std::vector<int> arm_of_body_;
   std::vector<int> actuated_dofs_;
 };
 
