@@ -1,8 +1,10 @@
 // Array-task side of the Slurm backend: manifest I/O and running one task's episodes.
 #include "experimenter/slurm_task.h"
 
+#include <chrono>
 #include <fstream>
 #include <stdexcept>
+#include <thread>
 
 #include "experimenter/episode_result_json.h"
 #include "experimenter/experiment_parser.h"
@@ -73,6 +75,27 @@ SlurmManifest read_manifest(const fs::path& path) {
   }
 }
 
+namespace {
+
+// A worker killed by a signal may be the first sign of scancel or the time limit, whose
+// SIGTERM reaches this process a moment later: wait briefly for it before trusting the
+// result.
+bool stopped_soon_after(const EpisodeResult& r, const std::atomic<bool>* stop) {
+  if (!stop) return false;
+  bool signalled = false;
+  for (const auto& w : r.workers) signalled = signalled || w.signal.has_value();
+  const auto deadline = std::chrono::steady_clock::now() +
+                        (signalled && r.status != RunStatus::kCompleted ? std::chrono::seconds(2)
+                                                                        : std::chrono::seconds(0));
+  do {
+    if (stop->load()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  } while (std::chrono::steady_clock::now() < deadline);
+  return stop->load();
+}
+
+}  // namespace
+
 int run_slurm_task(const SlurmManifest& m, int task, const std::atomic<bool>* stop) {
   if (task < 0 || task >= static_cast<int>(m.tasks.size()))
     throw std::runtime_error("array task " + std::to_string(task) + " is not in the manifest (" +
@@ -102,7 +125,7 @@ int run_slurm_task(const SlurmManifest& m, int task, const std::atomic<bool>* st
     // scancel and the time limit signal every process of the task at once: a worker may
     // die of that signal before the stop flag tore the episode down. Either way the result
     // is not the episode's own; the supervisor maps the task's Slurm state instead.
-    if (r.status == RunStatus::kInterrupted || (stop && stop->load())) return 143;
+    if (r.status == RunStatus::kInterrupted || stopped_soon_after(r, stop)) return 143;
     write_json_atomically(result, to_json(r));
     std::printf("autoexp slurm-task: episode %lld attempt %d: %s\n",
                 static_cast<long long>(e.record.index), e.attempt, to_string(r.status));
