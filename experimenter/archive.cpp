@@ -168,11 +168,19 @@ std::int64_t Archive::create_campaign(CampaignRecord c, const Provenance& p,
   const std::int64_t id = sqlite3_last_insert_rowid(db_->get());
   Statement episode(db_->get(),
                     "INSERT INTO episodes(campaign_id, episode_index, seed, variance_json, "
-                    "is_control) VALUES (?,?,?,?,?)");
+                    "is_control, control_of) VALUES (?,?,?,?,?,?)");
+  std::map<std::int64_t, std::int64_t> id_of_index;
   for (const auto& e : episodes) {
     episode.reset();
     episode.bind(1, id).bind(2, e.index).bind(3, to_db(e.seed)).bind(4, json_text(e.variance));
-    episode.bind(5, e.is_control ? 1 : 0).run();
+    episode.bind(5, e.is_control ? 1 : 0);
+    const auto original = id_of_index.find(e.control_of_index);
+    if (original == id_of_index.end())
+      episode.bind(6, std::nullopt);
+    else
+      episode.bind(6, original->second);
+    episode.run();
+    id_of_index[e.index] = sqlite3_last_insert_rowid(db_->get());
   }
   t.commit();
   return id;
@@ -351,6 +359,42 @@ void Archive::set_campaign_state(std::int64_t campaign_id, const std::string& st
       .bind(3, wall_now())
       .bind(4, campaign_id)
       .run();
+}
+
+void Archive::add_model_version(std::int64_t campaign_id, const ModelVersion& m) {
+  std::lock_guard lock(mutex_);
+  Statement(db_->get(),
+            "INSERT INTO model_versions(campaign_id, version, batch, directory, built_at, "
+            "source_episodes, status, detail) VALUES (?,?,?,?,?,?,?,?)")
+      .bind(1, campaign_id)
+      .bind(2, m.version)
+      .bind(3, m.batch)
+      .bind(4, m.directory.string())
+      .bind(5, wall_now())
+      .bind(6, m.source_episodes)
+      .bind(7, m.status)
+      .bind(8, m.detail)
+      .run();
+}
+
+std::vector<ModelVersion> Archive::model_versions(std::int64_t campaign_id) {
+  std::lock_guard lock(mutex_);
+  Statement s(db_->get(),
+              "SELECT version, batch, directory, source_episodes, status, coalesce(detail, '') "
+              "FROM model_versions WHERE campaign_id = ? ORDER BY id");
+  s.bind(1, campaign_id);
+  std::vector<ModelVersion> out;
+  while (s.step()) {
+    ModelVersion m;
+    m.version = s.column_text(0);
+    m.batch = static_cast<int>(s.column_int(1));
+    m.directory = s.column_text(2);
+    m.source_episodes = static_cast<int>(s.column_int(3));
+    m.status = s.column_text(4);
+    m.detail = s.column_text(5);
+    out.push_back(std::move(m));
+  }
+  return out;
 }
 
 std::vector<Archive::RunningAttempt> Archive::running_backend_attempts(std::int64_t campaign_id) {

@@ -52,6 +52,17 @@ struct EpisodeRecord {
   int infrastructure_failures = 0;  ///< attempts that ended in timeout/crashed/setup-failed
   std::string model_version;
   bool is_control = false;
+  std::int64_t control_of_index = -1;  ///< control episodes: the batch-0 index they re-run
+};
+
+/// A model build recorded in the archive.
+struct ModelVersion {
+  std::string version;
+  int batch = 0;  ///< the first batch that may use it
+  std::filesystem::path directory;
+  int source_episodes = 0;
+  std::string status;  ///< built | failed
+  std::string detail;
 };
 
 /// What the recorder reports after copying an episode.db into the archive.
@@ -121,6 +132,11 @@ class Archive {
                       const std::filesystem::path& episode_db, const IngestFunction& ingest);
 
   void set_campaign_state(std::int64_t campaign_id, const std::string& state);
+
+  /// Records a model build (or a failed one) of a campaign.
+  void add_model_version(std::int64_t campaign_id, const ModelVersion& model);
+  /// The campaign's model builds, oldest first.
+  std::vector<ModelVersion> model_versions(std::int64_t campaign_id);
 
   // --- Slurm backend bookkeeping ---
   /// An attempt handed to a backend and not concluded yet.

@@ -1,14 +1,8 @@
 // Campaign creation and resume; the backends (local_pool.cpp, slurm_backend.cpp) run it.
 #include "experimenter/campaign.h"
 
-#include <signal.h>
-
-#include <chrono>
-#include <condition_variable>
-#include <deque>
-#include <mutex>
+#include <cmath>
 #include <random>
-#include <thread>
 
 #include "experimenter/internal/campaign_context.h"
 #include "experimenter/progress.h"
@@ -108,11 +102,24 @@ RunSummary run_campaign(const Experiment& ex, const RunOptions& o) {
     // Every episode is planned (seed + variance) before any worker starts.
     std::vector<EpisodeRecord> planned;
     VarianceOptions vo{o.no_variance, o.overrides};
+    // Control episodes: the first share of every batch after the first re-runs the seeds
+    // and variances of batch 0, so that batches compare on matched tasks.
+    const int batch = ex.campaign.learning.batch_episodes;
+    const int controls =
+        batch > 0 ? static_cast<int>(std::lround(ex.campaign.learning.control_share * batch)) : 0;
     for (int i = 0; i < episodes; ++i) {
       EpisodeRecord e;
       e.index = i;
-      e.seed = episode_seed(c.seed, static_cast<std::uint64_t>(i));
-      e.variance = sample_variance(ex.variances, e.seed, vo);
+      const int in_batch = batch > 0 ? i % batch : i;
+      if (batch > 0 && i >= batch && in_batch < controls) {
+        e.is_control = true;
+        e.control_of_index = in_batch;
+        e.seed = planned[static_cast<std::size_t>(in_batch)].seed;
+        e.variance = planned[static_cast<std::size_t>(in_batch)].variance;
+      } else {
+        e.seed = episode_seed(c.seed, static_cast<std::uint64_t>(i));
+        e.variance = sample_variance(ex.variances, e.seed, vo);
+      }
       planned.push_back(std::move(e));
     }
     c.id = archive.create_campaign(c, provenance, planned);

@@ -70,10 +70,15 @@ struct TaskVariance {
 };
 
 /// `learning:` under `campaign:` — when models are rebuilt (see the experience-loop issue).
+/// Batches are episode indices [b*N, (b+1)*N); batch b > 0 runs with the models learned from
+/// batches < b. Placeholders in `command`: {archive} {out} {campaign} {until} (episodes with
+/// index < until are the learner's data) {autoexp} (this program).
 struct LearningSchedule {
-  int batch_episodes = 0;            ///< rebuild after every N finished episodes; 0 = never
+  int batch_episodes = 0;            ///< N: rebuild after every batch of N episodes; 0 = never
   std::string nightly_at;            ///< local time "HH:MM" for a nightly rebuild; empty = none
-  std::vector<std::string> command;  ///< learner argv; empty = `autoexp learn`
+  std::vector<std::string> command;  ///< learner argv; empty = `{autoexp} learn ...`
+  double control_share = 0;          ///< share of each batch > 0 re-running batch-0 seeds
+  double timeout_s = 3600;           ///< wall seconds a learner run may take
 };
 
 /// `slurm:` under `campaign:` — how the Slurm backend submits episodes.

@@ -346,7 +346,17 @@ std::vector<ChangelogEntry> parse_changelog(YamlChecker& c, const YAML::Node& no
 LearningSchedule parse_learning(YamlChecker& c, const YAML::Node& node) {
   LearningSchedule l;
   if (!c.expect_map(node, "campaign.learning")) return l;
-  c.check_keys(node, {"batch-episodes", "nightly-at", "command"}, "campaign.learning");
+  c.check_keys(node, {"batch-episodes", "nightly-at", "command", "control-share", "timeout"},
+               "campaign.learning");
+  if (node["control-share"]) {
+    l.control_share = c.scalar_double(node["control-share"], "control-share");
+    if (l.control_share < 0 || l.control_share > 1)
+      c.error(node["control-share"], "control-share out of range; expected a number in [0, 1]");
+  }
+  if (node["timeout"]) {
+    l.timeout_s = c.scalar_double(node["timeout"], "timeout");
+    if (l.timeout_s <= 0) c.error(node["timeout"], "learner timeout must be > 0 seconds");
+  }
   if (node["batch-episodes"])
     l.batch_episodes = c.scalar_int(node["batch-episodes"], "batch-episodes", 0);
   if (node["nightly-at"]) {

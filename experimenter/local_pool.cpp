@@ -3,6 +3,7 @@
 #include <signal.h>
 
 #include <condition_variable>
+#include <ctime>
 #include <deque>
 #include <exception>
 #include <thread>
@@ -29,6 +30,8 @@ void run_local_pool(CampaignContext& ctx) {
   for (auto& e : ctx.archive.unfinished_episodes(ctx.campaign.id)) queue.push_back(std::move(e));
   std::condition_variable changed;
   int running_threads = 0;
+  int active_episodes = 0;  // episodes being run now (a learner runs only when none is)
+  bool learning = false;
   std::atomic<bool> runner_stop{false};  // tells running episodes to tear down
   std::exception_ptr fatal;              // an I/O error stops the campaign and is rethrown
 
@@ -53,7 +56,6 @@ void run_local_pool(CampaignContext& ctx) {
       const EpisodeResult result = run_episode(request);
       for (int g : live) unregister_process_group(g);
       const bool final = ctx.conclude(e, attempt_id, dir, result);
-      changed.notify_all();
       if (final || result.status == RunStatus::kInterrupted || ctx.should_stop()) return;
     }
   };
@@ -68,11 +70,43 @@ void run_local_pool(CampaignContext& ctx) {
       for (;;) {
         EpisodeRecord e;
         {
-          std::lock_guard lock(ctx.mutex);
-          if (queue.empty() || ctx.should_stop()) break;
-          e = std::move(queue.front());
-          queue.pop_front();
-          ++ctx.summary.episodes_run;
+          std::unique_lock lock(ctx.mutex);
+          // Takes the next episode; first builds its models when a new batch (or the
+          // nightly time) needs them, once every earlier episode has finished.
+          bool have = false;
+          while (!have && !queue.empty() && !ctx.should_stop() && !fatal) {
+            const std::int64_t next = queue.front().index;
+            const bool due = ctx.schedule.needs_build_before(next) ||
+                             ctx.schedule.nightly_due(std::time(nullptr));
+            if (due && (active_episodes > 0 || learning)) {
+              changed.wait_for(lock, std::chrono::milliseconds(200));
+              continue;
+            }
+            if (due) {
+              learning = true;
+              lock.unlock();
+              try {
+                ctx.build_models_if_due(next);
+              } catch (...) {
+                lock.lock();
+                learning = false;
+                if (!fatal) fatal = std::current_exception();
+                ctx.stop_pool = true;
+                break;
+              }
+              lock.lock();
+              learning = false;
+              changed.notify_all();
+              continue;
+            }
+            e = std::move(queue.front());
+            queue.pop_front();
+            ctx.assign_models(e);
+            ++active_episodes;
+            ++ctx.summary.episodes_run;
+            have = true;
+          }
+          if (!have) break;
         }
         try {
           run_one(std::move(e));
@@ -80,8 +114,10 @@ void run_local_pool(CampaignContext& ctx) {
           std::lock_guard lock(ctx.mutex);
           if (!fatal) fatal = std::current_exception();
           ctx.stop_pool = true;
-          break;
         }
+        std::lock_guard lock(ctx.mutex);
+        --active_episodes;
+        changed.notify_all();
       }
       std::lock_guard lock(ctx.mutex);
       --running_threads;

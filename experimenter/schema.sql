@@ -103,13 +103,16 @@ CREATE TABLE IF NOT EXISTS worker_runs (
 );
 
 -- Model versions built by the learner (experience loop).
+-- A failed build leaves the previous models in use (its row says why).
 CREATE TABLE IF NOT EXISTS model_versions (
   id            INTEGER PRIMARY KEY,
   campaign_id   INTEGER REFERENCES campaigns(id),
-  version       TEXT NOT NULL UNIQUE,
+  version       TEXT NOT NULL,           -- "v<batch>" or "nightly-<date>"
+  batch         INTEGER NOT NULL,        -- first batch that may use it
   directory     TEXT NOT NULL,
   built_at      REAL NOT NULL,
-  source_episodes INTEGER NOT NULL,
+  source_episodes INTEGER NOT NULL,      -- learned from episodes with index < this
   status        TEXT NOT NULL,           -- built | failed
-  detail        TEXT
+  detail        TEXT,                    -- learner log file, and why it failed
+  UNIQUE (campaign_id, version)
 );

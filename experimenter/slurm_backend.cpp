@@ -3,8 +3,10 @@
 // directory on shared storage; this side (the only archive writer) ingests them, maps Slurm
 // states of tasks that ended without results, resubmits retries, and survives its own death:
 // a restarted supervisor picks up queued and running tasks and results written meanwhile.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <set>
 #include <thread>
@@ -172,8 +174,23 @@ class SlurmRun {
   // Submits every planned or interrupted episode as one job array. Returns how many.
   int submit_unfinished() {
     auto episodes = ctx_.archive.unfinished_episodes(ctx_.campaign.id);
+    const bool any_running =
+        std::any_of(episodes.begin(), episodes.end(),
+                    [](const EpisodeRecord& e) { return e.status == "running"; });
     std::erase_if(episodes, [](const EpisodeRecord& e) { return e.status == "running"; });
     if (episodes.empty()) return 0;
+    // One batch at a time: its models are learned once every earlier episode is final.
+    const std::int64_t first = episodes.front().index;
+    const bool due =
+        ctx_.schedule.needs_build_before(first) || ctx_.schedule.nightly_due(std::time(nullptr));
+    if (due) {
+      if (any_running) return 0;  // wait for the batch in flight
+      ctx_.build_models_if_due(first);
+      if (ctx_.should_stop()) return 0;
+    }
+    const int batch = ctx_.schedule.batch_of(first);
+    std::erase_if(episodes,
+                  [&](const EpisodeRecord& e) { return ctx_.schedule.batch_of(e.index) != batch; });
     const SlurmSettings& cfg = ctx_.ex.campaign.slurm;
     const int per_task = std::max(1, ctx_.o.episodes_per_task.value_or(cfg.episodes_per_task));
     const int tasks = static_cast<int>((episodes.size() + per_task - 1) / per_task);
@@ -196,9 +213,11 @@ class SlurmRun {
     manifest.tasks.resize(static_cast<std::size_t>(tasks));
     for (std::size_t i = 0; i < episodes.size(); ++i) {
       EpisodeRecord& e = episodes[i];
+      ctx_.assign_models(e);
       const int attempt = e.attempts + 1;
       SlurmManifest::Episode m;
       m.record = e;
+      m.models_dir = ctx_.schedule.models_for(e.index).directory;
       m.attempt = attempt;
       m.dir = ctx_.episode_dir(e.index, attempt);
       std::error_code ec;

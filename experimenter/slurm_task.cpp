@@ -23,6 +23,7 @@ void write_manifest(const fs::path& path, const SlurmManifest& m) {
                           {"seed", std::to_string(e.record.seed)},
                           {"variance", e.record.variance},
                           {"models", e.record.model_version},
+                          {"models_dir", e.models_dir.string()},
                           {"attempt", e.attempt},
                           {"attempt_id", e.attempt_id},
                           {"dir", e.dir.string()}});
@@ -66,6 +67,7 @@ SlurmManifest read_manifest(const fs::path& path) {
         ep.attempt = e.at("attempt").get<int>();
         ep.attempt_id = e.at("attempt_id").get<std::int64_t>();
         ep.dir = e.at("dir").get<std::string>();
+        ep.models_dir = e.at("models_dir").get<std::string>();
         episodes.push_back(std::move(ep));
       }
     }
@@ -113,7 +115,7 @@ int run_slurm_task(const SlurmManifest& m, int task, const std::atomic<bool>* st
     request.episode_index = e.record.index;
     request.seed = e.record.seed;
     request.variance = e.record.variance;
-    request.models = e.record.model_version;
+    request.models = e.models_dir.string();
     request.episode_dir = e.dir;
     request.command_dir = ex.file.parent_path();
     request.extra_path = m.extra_path;

@@ -18,6 +18,7 @@ struct SlurmManifest {
     std::int64_t attempt_id = 0;
     int attempt = 0;
     std::filesystem::path dir;
+    std::filesystem::path models_dir;  ///< AUTOEXP_MODELS ("" before the first models)
   };
   std::int64_t campaign_id = 0;
   std::filesystem::path experiment_file;

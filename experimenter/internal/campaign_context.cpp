@@ -14,7 +14,23 @@ CampaignContext::CampaignContext(const Experiment& experiment, const RunOptions&
       summary(summary_),
       jobs(options.jobs.value_or(experiment.campaign.jobs)),
       retries(options.retries.value_or(experiment.campaign.retries)),
-      progress(campaign.episodes_planned, archive_.status(campaign.id), options.interactive) {}
+      progress(campaign.episodes_planned, archive_.status(campaign.id), options.interactive),
+      schedule(experiment, archive_, campaign.id, summary_.archive, options.autoexp_program) {}
+
+void CampaignContext::assign_models(EpisodeRecord& e) const {
+  e.model_version = schedule.models_for(e.index).version;
+}
+
+bool CampaignContext::build_models_if_due(std::int64_t next_index) {
+  const bool nightly = schedule.nightly_due(std::time(nullptr));
+  if (!nightly && !schedule.needs_build_before(next_index)) return false;
+  if (o.progress) o.progress("learning models before episode " + std::to_string(next_index));
+  const auto built = schedule.build(next_index, next_index, nightly, o.stop);
+  if (built && o.progress)
+    o.progress("models " + built->version + ": " + built->status +
+               (built->status == "built" ? "" : " (" + built->detail + "); previous models stay"));
+  return true;
+}
 
 std::filesystem::path CampaignContext::episode_dir(std::int64_t index, int attempt) const {
   char name[64];
@@ -31,7 +47,7 @@ EpisodeRequest CampaignContext::request_for(const EpisodeRecord& e,
   request.episode_index = e.index;
   request.seed = e.seed;
   request.variance = e.variance;
-  request.models = e.model_version;
+  request.models = schedule.models_for(e.index).directory.string();
   request.episode_dir = dir;
   request.command_dir = ex.file.parent_path();
   request.extra_path = o.extra_path;

@@ -8,6 +8,7 @@
 
 #include "experimenter/archive.h"
 #include "experimenter/campaign.h"
+#include "experimenter/model_schedule.h"
 #include "experimenter/progress.h"
 
 namespace autoexp::experimenter::internal {
@@ -26,6 +27,7 @@ struct CampaignContext {
 
   std::mutex mutex;  // guards progress, the cleaner counter and summary
   Progress progress;
+  ModelSchedule schedule;  // model versions per batch; learner runs
   int consecutive_cleaner_failures = 0;
   std::atomic<bool> stop_pool{false};  // set by the cleaner rule or a fatal error
 
@@ -33,6 +35,12 @@ struct CampaignContext {
   bool should_stop() const { return stop_pool.load() || (o.stop && o.stop->load()); }
   /// runs/<name>/campaign-<id>/episode-<index>.a<attempt>
   std::filesystem::path episode_dir(std::int64_t index, int attempt) const;
+  /// Sets the episode's model version from the schedule (recorded by begin_attempt).
+  void assign_models(EpisodeRecord& e) const;
+  /// Builds the models the episode at the front of the queue needs, if any is due (new
+  /// batch or nightly time). All episodes before it must be final. Returns true if a
+  /// learner ran.
+  bool build_models_if_due(std::int64_t next_index);
   /// The request for one attempt of `e` (everything but stop and process-group callbacks).
   EpisodeRequest request_for(const EpisodeRecord& e, const std::filesystem::path& dir) const;
   /// Applies the retry rule (infrastructure failures re-run with the same seed up to
