@@ -10,6 +10,7 @@
 #include "recorder/error.h"
 #include "recorder/internal/schema.h"
 #include "recorder/internal/sqlite.h"
+#include "recorder/internal/summary.h"
 
 namespace autoexp::recorder {
 
@@ -27,7 +28,7 @@ void bind_value(Statement& stmt, int index, const Value& value) {
       stmt.bind(index, std::get<double>(value));
       break;
     case 1:
-      stmt.bind(index, std::string_view(std::get<std::string>(value)));
+      stmt.bind_static(index, std::get<std::string>(value));
       break;
     case 2:
       stmt.bind(index, std::get<bool>(value) ? 1 : 0);
@@ -96,6 +97,7 @@ std::optional<std::int64_t> find_episode(sqlite3* db, const std::string& source_
 }
 
 EpisodeData load_episode(sqlite3* db, std::int64_t episode_id) {
+  internal::ReadTransaction transaction(db);
   internal::require_schema(db);
   EpisodeData data;
 
@@ -415,11 +417,11 @@ std::int64_t store_episode(sqlite3* db, const EpisodeData& data) {
                    "INSERT INTO em_episodes (source_key, origin, complete, outcome, individual, "
                    "start_sim, end_sim, start_wall, end_wall, task_count, failure_count, "
                    "stored_wall) VALUES (?,?,?,?,?,?,?,?,?,?,?,?)");
-    stmt.bind(1, std::string_view(data.source_key))
-        .bind(2, std::string_view(data.origin))
+    stmt.bind_static(1, data.source_key)
+        .bind_static(2, data.origin)
         .bind(3, data.complete ? 1 : 0)
-        .bind(4, std::string_view(data.outcome))
-        .bind(5, std::string_view(data.individual))
+        .bind_static(4, data.outcome)
+        .bind_static(5, data.individual)
         .bind(6, data.start_sim)
         .bind(7, data.end_sim)
         .bind(8, data.start_wall)
@@ -434,7 +436,7 @@ std::int64_t store_episode(sqlite3* db, const EpisodeData& data) {
   {
     Statement stmt(db, "INSERT INTO em_metadata (episode_id, key, value) VALUES (?,?,?)");
     for (const auto& [key, value] : data.metadata) {
-      stmt.bind(1, episode_id).bind(2, std::string_view(key)).bind(3, std::string_view(value));
+      stmt.bind(1, episode_id).bind_static(2, key).bind_static(3, value);
       stmt.run();
     }
   }
@@ -448,8 +450,8 @@ std::int64_t store_episode(sqlite3* db, const EpisodeData& data) {
           .bind(2, c.id)
           .bind(3, c.parent_id)
           .bind(4, c.sibling_index)
-          .bind(5, std::string_view(c.task_type))
-          .bind(6, std::string_view(c.owl_class))
+          .bind_static(5, c.task_type)
+          .bind_static(6, c.owl_class)
           .bind(7, c.start_sim)
           .bind(8, c.end_sim)
           .bind(9, c.start_wall)
@@ -459,7 +461,7 @@ std::int64_t store_episode(sqlite3* db, const EpisodeData& data) {
       } else {
         stmt.bind_null(11);
       }
-      stmt.bind(12, std::string_view(c.failure_class)).bind(13, std::string_view(c.individual));
+      stmt.bind_static(12, c.failure_class).bind_static(13, c.individual);
       stmt.run();
     }
   }
@@ -468,12 +470,19 @@ std::int64_t store_episode(sqlite3* db, const EpisodeData& data) {
                    "INSERT INTO em_parameters (episode_id, context_id, seq, kind, name, "
                    "value_type, value, latest_context, time_sim, time_wall) "
                    "VALUES (?,?,?,?,?,?,?,?,?,?)");
-    for (const auto& p : data.parameters) {
+    // In key order (context, seq): appending to the B-tree is cheaper than inserting.
+    std::vector<const ParameterRecord*> ordered;
+    ordered.reserve(data.parameters.size());
+    for (const auto& p : data.parameters) ordered.push_back(&p);
+    std::stable_sort(ordered.begin(), ordered.end(),
+                     [](const auto* a, const auto* b) { return a->context_id < b->context_id; });
+    for (const auto* pp : ordered) {
+      const ParameterRecord& p = *pp;
       stmt.bind(1, episode_id)
           .bind(2, p.context_id)
           .bind(3, p.seq)
           .bind(4, to_string(p.kind))
-          .bind(5, std::string_view(p.name))
+          .bind_static(5, p.name)
           .bind(6, value_type_name(p.value));
       bind_value(stmt, 7, p.value);
       stmt.bind(8, p.latest_context).bind(9, p.time_sim).bind(10, p.time_wall);
@@ -487,11 +496,11 @@ std::int64_t store_episode(sqlite3* db, const EpisodeData& data) {
     for (const auto& d : data.designators) {
       stmt.bind(1, episode_id)
           .bind(2, d.id)
-          .bind(3, std::string_view(d.owl_class))
-          .bind(4, std::string_view(d.body))
+          .bind_static(3, d.owl_class)
+          .bind_static(4, d.body)
           .bind(5, d.time_sim)
           .bind(6, d.time_wall)
-          .bind(7, std::string_view(d.individual));
+          .bind_static(7, d.individual);
       stmt.run();
     }
   }
@@ -504,7 +513,7 @@ std::int64_t store_episode(sqlite3* db, const EpisodeData& data) {
           .bind(2, u.seq)
           .bind(3, u.designator_id)
           .bind(4, u.context_id)
-          .bind(5, std::string_view(u.purpose))
+          .bind_static(5, u.purpose)
           .bind(6, u.time_sim)
           .bind(7, u.time_wall);
       stmt.run();
@@ -531,11 +540,11 @@ std::int64_t store_episode(sqlite3* db, const EpisodeData& data) {
       stmt.bind(1, episode_id)
           .bind(2, f.id)
           .bind(3, f.context_id)
-          .bind(4, std::string_view(f.failure_class))
-          .bind(5, std::string_view(f.message))
+          .bind_static(4, f.failure_class)
+          .bind_static(5, f.message)
           .bind(6, f.time_sim)
           .bind(7, f.time_wall)
-          .bind(8, std::string_view(f.individual));
+          .bind_static(8, f.individual);
       stmt.run();
     }
   }
@@ -563,13 +572,13 @@ std::int64_t store_episode(sqlite3* db, const EpisodeData& data) {
       stmt.bind(1, episode_id)
           .bind(2, o.seq)
           .bind(3, o.context_id)
-          .bind(4, std::string_view(o.purpose))
-          .bind(5, std::string_view(o.name))
-          .bind(6, std::string_view(o.object_type))
-          .bind(7, std::string_view(o.properties))
+          .bind_static(4, o.purpose)
+          .bind_static(5, o.name)
+          .bind_static(6, o.object_type)
+          .bind_static(7, o.properties)
           .bind(8, o.time_sim)
           .bind(9, o.time_wall)
-          .bind(10, std::string_view(o.individual));
+          .bind_static(10, o.individual);
       stmt.run();
     }
   }
@@ -581,11 +590,11 @@ std::int64_t store_episode(sqlite3* db, const EpisodeData& data) {
       stmt.bind(1, episode_id)
           .bind(2, i.seq)
           .bind(3, i.context_id)
-          .bind(4, std::string_view(i.file))
-          .bind(5, std::string_view(i.camera))
+          .bind_static(4, i.file)
+          .bind_static(5, i.camera)
           .bind(6, i.time_sim)
           .bind(7, i.time_wall)
-          .bind(8, std::string_view(i.individual));
+          .bind_static(8, i.individual);
       stmt.run();
     }
   }
@@ -597,8 +606,8 @@ std::int64_t store_episode(sqlite3* db, const EpisodeData& data) {
     for (const auto& t : data.transforms) {
       stmt.bind(1, episode_id)
           .bind(2, t.seq)
-          .bind(3, std::string_view(t.pose.frame))
-          .bind(4, std::string_view(t.child_frame_id))
+          .bind_static(3, t.pose.frame)
+          .bind_static(4, t.child_frame_id)
           .bind(5, t.time_sim)
           .bind(6, t.time_wall)
           .bind(7, t.pose.x)
@@ -611,6 +620,7 @@ std::int64_t store_episode(sqlite3* db, const EpisodeData& data) {
       stmt.run();
     }
   }
+  internal::store_summary(db, episode_id, data);
   savepoint.release();
   return episode_id;
 }

@@ -56,6 +56,7 @@ IngestResult ingest_episode(sqlite3* archive, const std::filesystem::path& episo
 
     // Read the episode file completely before writing anything.
     const auto source = internal::open_database(episode_db, internal::OpenMode::kReadWrite);
+    internal::ReadTransaction reading(source.get());
     check_integrity(source.get(), file);
     internal::require_schema(source.get());
     const auto episodes = list_episodes(source.get());

@@ -141,6 +141,7 @@ struct Match {
 }  // namespace
 
 std::vector<TaskInstance> query_task_instances(sqlite3* db, const TaskQuery& query) {
+  internal::ReadTransaction transaction(db);
   internal::require_schema(db);
   if (query.kinds.empty()) throw RecorderError(internal::database_name(db), "no parameter kinds");
 

@@ -165,6 +165,12 @@ void Recorder::push(internal::Event&& event, bool urgent) {
 
 double Recorder::sim_now() const { return options_.clock(); }
 
+const std::string* Recorder::intern(std::string_view name) {
+  auto it = names_.find(name);
+  if (it == names_.end()) it = names_.emplace(name).first;
+  return &*it;
+}
+
 void Recorder::finish() {
   if (finished_) return;
   std::exception_ptr error;
@@ -227,7 +233,7 @@ ContextScope Recorder::begin_context(std::string_view task_type, std::string_vie
   stack_.push_back(Open{id});
   push(internal::Event{
       {sim_now(), wall_now()},
-      internal::ContextBegin{id, parent, sibling, std::string(task_type), std::string(owl_class)}});
+      internal::ContextBegin{id, parent, sibling, intern(task_type), intern(owl_class)}});
   return ContextScope(this, ContextId{id});
 }
 
@@ -304,7 +310,7 @@ void Recorder::annotate(ContextId context, ParameterKind kind, std::string_view 
   open_context(context);
   push(internal::Event{{sim_now(), wall_now()},
                        internal::Parameter{context.value, next_parameter_++, next_context_ - 1,
-                                           kind, std::string(name), std::move(value).take()}});
+                                           kind, intern(name), std::move(value).take()}});
 }
 
 void Recorder::rtp(std::string_view name, ValueArg value) {
@@ -319,9 +325,9 @@ DesignatorId Recorder::add_designator(ContextId context, nlohmann::json body,
   open_context(context);
   const internal::Stamp stamp{sim_now(), wall_now()};
   const std::int64_t id = next_designator_++;
-  push(internal::Event{stamp, internal::Designator{id, std::string(owl_class), std::move(body)}});
-  push(internal::Event{stamp, internal::DesignatorUse{next_designator_use_++, id, context.value,
-                                                      std::string(purpose)}});
+  push(internal::Event{stamp, internal::Designator{id, intern(owl_class), std::move(body)}});
+  push(internal::Event{
+      stamp, internal::DesignatorUse{next_designator_use_++, id, context.value, intern(purpose)}});
   return DesignatorId{id};
 }
 
@@ -334,7 +340,7 @@ void Recorder::use_designator(ContextId context, DesignatorId designator,
   }
   push(internal::Event{{sim_now(), wall_now()},
                        internal::DesignatorUse{next_designator_use_++, designator.value,
-                                               context.value, std::string(purpose)}});
+                                               context.value, intern(purpose)}});
 }
 
 void Recorder::equate_designators(DesignatorId earlier, DesignatorId later) {
@@ -402,8 +408,7 @@ void Recorder::add_image(ContextId context, std::string_view file, std::string_v
 }
 
 void Recorder::record_transform(std::string_view child_frame, const Pose& pose) {
-  push(internal::Event{{sim_now(), wall_now()},
-                       internal::Transform{std::string(child_frame), pose}});
+  push(internal::Event{{sim_now(), wall_now()}, internal::Transform{intern(child_frame), pose}});
 }
 
 void Recorder::set_metadata(std::string_view key, std::string_view value) {

@@ -15,6 +15,7 @@
 #include <string_view>
 #include <thread>
 #include <type_traits>
+#include <unordered_set>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -212,6 +213,7 @@ class Recorder {
   };
 
   void push(internal::Event&& event, bool urgent = false);
+  const std::string* intern(std::string_view name);
   double sim_now() const;
   const Open& open_context(ContextId context) const;
   Open& open_context(ContextId context);
@@ -239,6 +241,14 @@ class Recorder {
   std::int64_t next_object_ = 1;
   std::int64_t next_image_ = 1;
   std::vector<std::string> failure_classes_;  // by failure id - 1
+
+  // Names shared with the writer thread: only this thread inserts, and inserting never
+  // moves an element, so the writer may read the strings it was handed at any time.
+  struct NameHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+  };
+  std::unordered_set<std::string, NameHash, std::equal_to<>> names_;
 
   // Writer-thread error, rethrown on the plan thread.
   std::atomic<bool> writer_failed_{false};

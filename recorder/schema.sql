@@ -33,7 +33,8 @@ CREATE TABLE IF NOT EXISTS em_episodes (
   end_wall      REAL,
   task_count    INTEGER NOT NULL DEFAULT 0,-- rows in em_contexts (kept up to date on close)
   failure_count INTEGER NOT NULL DEFAULT 0,-- rows in em_failures
-  stored_wall   REAL                       -- when this row was written (ingest/import)
+  stored_wall   REAL,                      -- when this row was written (ingest/import)
+  summarized    INTEGER NOT NULL DEFAULT 0 -- 1 when em_task_summary holds its rows
 );
 
 -- set-meta-data: free key/value pairs of a memory (experiment name, seed, variance, ...).
@@ -189,4 +190,22 @@ CREATE TABLE IF NOT EXISTS em_transforms (
   x  REAL NOT NULL, y  REAL NOT NULL, z  REAL NOT NULL,
   qx REAL NOT NULL, qy REAL NOT NULL, qz REAL NOT NULL, qw REAL NOT NULL,
   PRIMARY KEY (episode_id, seq)
+) WITHOUT ROWID;
+
+-- Derived rows for fast statistics (thesis Table 7.2) over large archives: per memory and
+-- task type, the number of contexts, the durations of those that ended and the failures
+-- thrown in them. Written together with the memory by ingest and import (store_episode);
+-- statistics read em_contexts directly for memories without them (em_episodes.summarized
+-- = 0, e.g. an episode.db still being written).
+CREATE TABLE IF NOT EXISTS em_task_summary (
+  episode_id  INTEGER NOT NULL,
+  task_type   TEXT NOT NULL,
+  occurrences INTEGER NOT NULL,
+  durations   BLOB NOT NULL,              -- simulated seconds (end - start) of the contexts
+                                          -- that ended, in id order: 8-byte little-endian
+                                          -- IEEE-754 doubles
+  failures    BLOB NOT NULL,              -- failures thrown in them, per class: repeated
+                                          -- (class length uint32, class bytes, count uint64),
+                                          -- little-endian, by class
+  PRIMARY KEY (episode_id, task_type)
 ) WITHOUT ROWID;

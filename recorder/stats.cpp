@@ -6,10 +6,10 @@
 
 #include <algorithm>
 #include <set>
-#include <unordered_map>
 
 #include "recorder/internal/schema.h"
 #include "recorder/internal/sqlite.h"
+#include "recorder/internal/summary.h"
 #include "recorder/internal/text.h"
 
 namespace autoexp::recorder {
@@ -54,6 +54,12 @@ std::string pad_left(const std::string& text, std::size_t width) {
 }
 
 // "min ▁▃█▂    ▁ max": each bar scaled to the highest bar, blank for an empty bar.
+std::string_view column_view(const Statement& stmt, int column) {
+  const auto* data = static_cast<const char*>(sqlite3_column_blob(stmt.get(), column));
+  const auto size = static_cast<std::size_t>(sqlite3_column_bytes(stmt.get(), column));
+  return data ? std::string_view(data, size) : std::string_view();
+}
+
 std::string histogram_cell(const TaskTypeStats& row) {
   if (row.finished == 0) return "-";
   static const char* const kBlocks[] = {"▁", "▂", "▃", "▄", "▅", "▆", "▇", "█"};
@@ -73,6 +79,7 @@ std::string histogram_cell(const TaskTypeStats& row) {
 }  // namespace
 
 StatsTable compute_stats(sqlite3* db, std::string_view task_type) {
+  internal::ReadTransaction transaction(db);
   internal::require_schema(db);
   StatsTable table;
   {
@@ -81,62 +88,79 @@ StatsTable compute_stats(sqlite3* db, std::string_view task_type) {
     table.episodes = count.column_int64(0);
   }
 
-  // Occurrences and durations per task type, in one scan.
+  // Occurrences, durations and failures per task type: from the summary rows of the
+  // memories that have them, from the task tree of the others.
   struct Accumulator {
     std::int64_t occurrences = 0;
     std::vector<double> durations;
+    std::map<std::string, std::int64_t> failures;
   };
-  std::unordered_map<std::string, Accumulator> by_type;
+  std::map<std::string, Accumulator> by_type;
   {
-    Statement scan(db, task_type.empty() ? "SELECT task_type, end_sim - start_sim FROM em_contexts"
-                                         : "SELECT task_type, end_sim - start_sim FROM em_contexts "
-                                           "WHERE task_type = ?");
-    if (!task_type.empty()) scan.bind(1, task_type);
+    Statement summary(db, task_type.empty()
+                              ? "SELECT task_type, occurrences, durations, failures FROM "
+                                "em_task_summary"
+                              : "SELECT task_type, occurrences, durations, failures FROM "
+                                "em_task_summary WHERE task_type = ?");
+    if (!task_type.empty()) summary.bind(1, task_type);
     std::string last_type;
     Accumulator* acc = nullptr;
-    while (scan.step()) {
-      // Consecutive rows mostly share a type only by chance; compare before hashing.
-      const auto* text = reinterpret_cast<const char*>(sqlite3_column_text(scan.get(), 0));
-      const auto size = static_cast<std::size_t>(sqlite3_column_bytes(scan.get(), 0));
-      const std::string_view type(text ? text : "", size);
+    while (summary.step()) {
+      const auto type = column_view(summary, 0);
       if (!acc || type != last_type) {
         last_type.assign(type);
         acc = &by_type[last_type];
       }
-      ++acc->occurrences;
-      if (!scan.column_is_null(1)) acc->durations.push_back(scan.column_double(1));
-      ++table.contexts;
+      acc->occurrences += summary.column_int64(1);
+      table.contexts += summary.column_int64(1);
+      internal::decode_doubles(column_view(summary, 2), acc->durations);
+      internal::decode_failure_counts(column_view(summary, 3), acc->failures);
     }
   }
-
-  // Failures thrown in contexts of each type, by class.
-  std::unordered_map<std::string, std::map<std::string, std::int64_t>> failures;
-  std::set<std::string> classes;
   {
-    Statement join(db, std::string("SELECT c.task_type, f.failure_class, count(*) FROM "
-                                   "em_failures f JOIN em_contexts c ON c.episode_id = "
-                                   "f.episode_id AND c.id = f.context_id") +
-                           (task_type.empty() ? "" : " WHERE c.task_type = ?") +
-                           " GROUP BY c.task_type, f.failure_class");
-    if (!task_type.empty()) join.bind(1, task_type);
-    while (join.step()) {
-      failures[join.column_text(0)][join.column_text(1)] = join.column_int64(2);
-      classes.insert(join.column_text(1));
+    std::vector<std::int64_t> unsummarized;
+    Statement list(db, "SELECT id FROM em_episodes WHERE summarized = 0 ORDER BY id");
+    while (list.step()) unsummarized.push_back(list.column_int64(0));
+    Statement scan(db, std::string("SELECT task_type, end_sim - start_sim FROM em_contexts "
+                                   "WHERE episode_id = ?1") +
+                           (task_type.empty() ? "" : " AND task_type = ?2"));
+    Statement failures(db, std::string("SELECT c.task_type, f.failure_class, count(*) FROM "
+                                       "em_failures f JOIN em_contexts c ON c.episode_id = "
+                                       "f.episode_id AND c.id = f.context_id WHERE "
+                                       "f.episode_id = ?1") +
+                               (task_type.empty() ? "" : " AND c.task_type = ?2") +
+                               " GROUP BY c.task_type, f.failure_class");
+    for (const auto episode : unsummarized) {
+      scan.bind(1, episode);
+      if (!task_type.empty()) scan.bind(2, task_type);
+      while (scan.step()) {
+        Accumulator& acc = by_type[scan.column_text(0)];
+        ++acc.occurrences;
+        ++table.contexts;
+        if (!scan.column_is_null(1)) acc.durations.push_back(scan.column_double(1));
+      }
+      scan.reset();
+      failures.bind(1, episode);
+      if (!task_type.empty()) failures.bind(2, task_type);
+      while (failures.step()) {
+        by_type[failures.column_text(0)].failures[failures.column_text(1)] +=
+            failures.column_int64(2);
+      }
+      failures.reset();
     }
   }
 
-  // Rows in task-type order.
+  // Rows in task-type order (the map's).
+  std::set<std::string> classes;
   for (auto& [type, acc] : by_type) {
     TaskTypeStats row;
     row.task_type = type;
     row.occurrences = acc.occurrences;
     fill_histogram(row, acc.durations);
-    if (auto it = failures.find(type); it != failures.end()) row.failures = it->second;
+    row.failures = std::move(acc.failures);
+    for (const auto& [cls, count] : row.failures) classes.insert(cls);
     table.rows.push_back(std::move(row));
   }
-  std::sort(
-      table.rows.begin(), table.rows.end(),
-      [](const TaskTypeStats& a, const TaskTypeStats& b) { return a.task_type < b.task_type; });
   table.failure_classes.assign(classes.begin(), classes.end());
   return table;
 }

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "recorder/error.h"
 #include "recorder/ingest.h"
 
@@ -42,7 +44,8 @@ EpisodeWriter::EpisodeWriter(const std::filesystem::path& file, const std::strin
 
   insert_context_.emplace(db,
                           "INSERT INTO em_contexts (episode_id, id, parent_id, sibling_index, "
-                          "task_type, owl_class, start_sim, start_wall) VALUES (?,?,?,?,?,?,?,?)");
+                          "task_type, owl_class, start_sim, start_wall, end_sim, end_wall, "
+                          "success, failure_class) VALUES (?,?,?,?,?,?,?,?,?,?,?,?)");
   end_context_.emplace(db,
                        "UPDATE em_contexts SET end_sim = ?, end_wall = ?, success = ?, "
                        "failure_class = ? WHERE episode_id = ? AND id = ?");
@@ -140,20 +143,19 @@ void EpisodeWriter::apply(const Event& event) {
         } else if constexpr (std::is_same_v<T, EpisodeEnd>) {
           end_episode(s);
         } else if constexpr (std::is_same_v<T, ContextBegin>) {
-          insert_context_->bind(1, e)
-              .bind(2, p.id)
-              .bind(3, p.parent_id)
-              .bind(4, p.sibling_index)
-              .bind(5, std::string_view(p.task_type))
-              .bind(6, std::string_view(p.owl_class))
-              .bind(7, s.sim)
-              .bind(8, s.wall);
-          insert_context_->run();
+          // Written when it ends in this batch (one insert), or as open at the commit.
+          pending_begins_.emplace(p.id, &event);
         } else if constexpr (std::is_same_v<T, ContextEnd>) {
+          const auto pending = pending_begins_.find(p.id);
+          if (pending != pending_begins_.end()) {
+            insert_context(*pending->second, &event);
+            pending_begins_.erase(pending);
+            return;
+          }
           end_context_->bind(1, s.sim)
               .bind(2, s.wall)
               .bind(3, p.success ? 1 : 0)
-              .bind(4, std::string_view(p.success ? std::string() : p.failure_class))
+              .bind_static(4, p.failure_class)  // "" on success (set by the recorder)
               .bind(5, e)
               .bind(6, p.id);
           end_context_->run();
@@ -163,14 +165,14 @@ void EpisodeWriter::apply(const Event& event) {
               .bind(2, p.context_id)
               .bind(3, p.seq)
               .bind(4, to_string(p.kind))
-              .bind(5, std::string_view(p.name))
+              .bind_static(5, *p.name)
               .bind(6, value_type_name(p.value));
           switch (p.value.index()) {
             case 0:
               st.bind(7, std::get<double>(p.value));
               break;
             case 1:
-              st.bind(7, std::string_view(std::get<std::string>(p.value)));
+              st.bind_static(7, std::get<std::string>(p.value));
               break;
             case 2:
               st.bind(7, std::get<bool>(p.value) ? 1 : 0);
@@ -184,7 +186,7 @@ void EpisodeWriter::apply(const Event& event) {
         } else if constexpr (std::is_same_v<T, Designator>) {
           insert_designator_->bind(1, e)
               .bind(2, p.id)
-              .bind(3, std::string_view(p.owl_class))
+              .bind_static(3, *p.owl_class)
               .bind(4, std::string_view(dump_json(p.body)))
               .bind(5, s.sim)
               .bind(6, s.wall);
@@ -194,7 +196,7 @@ void EpisodeWriter::apply(const Event& event) {
               .bind(2, p.seq)
               .bind(3, p.designator_id)
               .bind(4, p.context_id)
-              .bind(5, std::string_view(p.purpose))
+              .bind_static(5, *p.purpose)
               .bind(6, s.sim)
               .bind(7, s.wall);
           insert_designator_use_->run();
@@ -209,8 +211,8 @@ void EpisodeWriter::apply(const Event& event) {
           insert_failure_->bind(1, e)
               .bind(2, p.id)
               .bind(3, p.context_id)
-              .bind(4, std::string_view(p.failure_class))
-              .bind(5, std::string_view(p.message))
+              .bind_static(4, p.failure_class)
+              .bind_static(5, p.message)
               .bind(6, s.sim)
               .bind(7, s.wall);
           insert_failure_->run();
@@ -227,9 +229,9 @@ void EpisodeWriter::apply(const Event& event) {
           insert_object_->bind(1, e)
               .bind(2, p.seq)
               .bind(3, p.context_id)
-              .bind(4, std::string_view(p.purpose))
-              .bind(5, std::string_view(p.name))
-              .bind(6, std::string_view(p.object_type))
+              .bind_static(4, p.purpose)
+              .bind_static(5, p.name)
+              .bind_static(6, p.object_type)
               .bind(7, std::string_view(dump_json(p.properties)))
               .bind(8, s.sim)
               .bind(9, s.wall);
@@ -238,17 +240,17 @@ void EpisodeWriter::apply(const Event& event) {
           insert_image_->bind(1, e)
               .bind(2, p.seq)
               .bind(3, p.context_id)
-              .bind(4, std::string_view(p.file))
-              .bind(5, std::string_view(p.camera))
+              .bind_static(4, p.file)
+              .bind_static(5, p.camera)
               .bind(6, s.sim)
               .bind(7, s.wall);
           insert_image_->run();
         } else if constexpr (std::is_same_v<T, Transform>) {
-          if (!throttle_.keep(p.child_frame_id, p.pose, s.sim)) return;
+          if (!throttle_.keep(*p.child_frame_id, p.pose, s.sim)) return;
           insert_transform_->bind(1, e)
               .bind(2, ++transform_seq_)
-              .bind(3, std::string_view(p.pose.frame))
-              .bind(4, std::string_view(p.child_frame_id))
+              .bind_static(3, p.pose.frame)
+              .bind_static(4, *p.child_frame_id)
               .bind(5, s.sim)
               .bind(6, s.wall)
               .bind(7, p.pose.x)
@@ -268,6 +270,36 @@ void EpisodeWriter::apply(const Event& event) {
       event.payload);
 }
 
+void EpisodeWriter::insert_context(const Event& begin, const Event* end) {
+  const auto& b = std::get<ContextBegin>(begin.payload);
+  auto& st = *insert_context_;
+  st.bind(1, episode_id_)
+      .bind(2, b.id)
+      .bind(3, b.parent_id)
+      .bind(4, b.sibling_index)
+      .bind_static(5, *b.task_type)
+      .bind_static(6, *b.owl_class)
+      .bind(7, begin.stamp.sim)
+      .bind(8, begin.stamp.wall);
+  if (end) {
+    const auto& e = std::get<ContextEnd>(end->payload);
+    st.bind(9, end->stamp.sim).bind(10, end->stamp.wall).bind(11, e.success ? 1 : 0);
+    st.bind_static(12, e.failure_class);  // "" on success (set by the recorder)
+  } else {
+    st.bind_null(9).bind_null(10).bind_null(11).bind(12, std::string_view());
+  }
+  st.run();
+}
+
+void EpisodeWriter::write_pending_contexts() {
+  // Still open at the end of the batch: stored as open, in id order, so a crash shows them.
+  std::vector<std::pair<std::int64_t, const Event*>> open(pending_begins_.begin(),
+                                                          pending_begins_.end());
+  std::sort(open.begin(), open.end());
+  for (const auto& [id, event] : open) insert_context(*event, nullptr);
+  pending_begins_.clear();
+}
+
 void EpisodeWriter::apply_batch(std::vector<Event>& batch) {
   sqlite3* db = db_.get();
   std::vector<std::shared_ptr<std::promise<void>>> flushes;
@@ -277,11 +309,18 @@ void EpisodeWriter::apply_batch(std::vector<Event>& batch) {
       if (const auto* flush = std::get_if<Flush>(&event.payload)) {
         flushes.push_back(flush->done);
       } else {
+        // A memory boundary: its contexts belong to the memory being closed.
+        if (std::holds_alternative<EpisodeEnd>(event.payload) ||
+            std::holds_alternative<EpisodeBegin>(event.payload)) {
+          write_pending_contexts();
+        }
         apply(event);
       }
     }
+    write_pending_contexts();
     exec(db, "COMMIT");
   } catch (...) {
+    pending_begins_.clear();
     sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
     const auto error = std::current_exception();
     for (auto& event : batch) {

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -41,12 +42,17 @@ class EpisodeWriter {
   void begin_episode(const std::string& source_key, const Stamp& stamp);
   void end_episode(const Stamp& stamp);
   void set_metadata(const std::string& key, const std::string& value);
+  // Inserts the context of `begin`, ended by `end` (nullptr: still open).
+  void insert_context(const Event& begin, const Event* end);
+  void write_pending_contexts();
 
   std::string file_;
   DbHandle db_;
   TfThrottle throttle_;
   std::int64_t episode_id_ = 0;
   std::int64_t transform_seq_ = 0;
+  // Contexts begun in the current batch and not yet written (events live in the batch).
+  std::unordered_map<std::int64_t, const Event*> pending_begins_;
   std::optional<Statement> insert_context_, end_context_, insert_parameter_, insert_designator_,
       insert_designator_use_, insert_designator_link_, insert_failure_, insert_failure_handling_,
       insert_object_, insert_image_, insert_transform_, upsert_metadata_;

@@ -1,5 +1,7 @@
 // The records the plan thread hands to the background writer, one struct per Table 5.1 call.
 // Ids are assigned by the plan-thread side so that callers never wait for the database.
+// Names that repeat (task types, classes, parameter names, purposes, frames) travel as
+// pointers into the recorder's name table (Recorder::intern), which outlives the writer.
 #pragma once
 
 #include <cstdint>
@@ -27,7 +29,8 @@ struct EpisodeBegin {
 struct EpisodeEnd {};
 struct ContextBegin {
   std::int64_t id, parent_id, sibling_index;
-  std::string task_type, owl_class;
+  const std::string* task_type;
+  const std::string* owl_class;
 };
 struct ContextEnd {
   std::int64_t id;
@@ -37,17 +40,17 @@ struct ContextEnd {
 struct Parameter {
   std::int64_t context_id, seq, latest_context;
   ParameterKind kind;
-  std::string name;
+  const std::string* name;
   Value value;
 };
 struct Designator {
   std::int64_t id;
-  std::string owl_class;
+  const std::string* owl_class;
   nlohmann::json body;
 };
 struct DesignatorUse {
   std::int64_t seq, designator_id, context_id;
-  std::string purpose;
+  const std::string* purpose;
 };
 struct DesignatorLink {
   std::int64_t earlier_id, later_id;
@@ -70,7 +73,7 @@ struct Image {
   std::string file, camera;
 };
 struct Transform {
-  std::string child_frame_id;
+  const std::string* child_frame_id;
   Pose pose;
 };
 struct Metadata {

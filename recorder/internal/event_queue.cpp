@@ -8,7 +8,9 @@ namespace autoexp::recorder::internal {
 EventQueue::EventQueue(std::size_t capacity)
     : capacity_(std::max<std::size_t>(capacity, 2)),
       wake_threshold_(std::max<std::size_t>(capacity_ / 4, 1)) {
-  items_.reserve(capacity_);
+  // Touch the whole buffer now, so that no page fault lands on a plan thread's call.
+  items_.resize(capacity_);
+  items_.clear();
 }
 
 bool EventQueue::push(Event&& event, bool urgent) {
@@ -32,6 +34,12 @@ bool EventQueue::push(Event&& event, bool urgent) {
 }
 
 bool EventQueue::pop_all(std::vector<Event>& out, std::chrono::milliseconds period) {
+  // Give `out` the full capacity, touched, before taking the lock: a swap then never
+  // leaves a producer with a buffer that allocates or faults.
+  if (out.capacity() < capacity_) {
+    out.resize(capacity_);
+    out.clear();
+  }
   std::unique_lock lock(mutex_);
   const auto ready = [this] {
     return closed_ || urgent_ || items_.size() >= wake_threshold_ || producers_waiting_ > 0;
@@ -42,8 +50,7 @@ bool EventQueue::pop_all(std::vector<Event>& out, std::chrono::milliseconds peri
     consumer_waiting_ = false;
   }
   if (items_.empty()) return !closed_;
-  // Hand over the batch; keep the capacity on both sides so that nobody allocates.
-  if (out.capacity() < capacity_) out.reserve(capacity_);
+  // Hand over the batch; both buffers keep their capacity.
   out.swap(items_);
   urgent_ = false;
   if (producers_waiting_ > 0) not_full_.notify_all();

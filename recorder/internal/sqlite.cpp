@@ -99,6 +99,15 @@ Statement& Statement::bind(int index, std::string_view value) {
   return *this;
 }
 
+Statement& Statement::bind_static(int index, std::string_view value) {
+  const char* data = value.data() ? value.data() : "";
+  if (sqlite3_bind_text64(stmt_.get(), index, data, value.size(), SQLITE_STATIC, SQLITE_UTF8) !=
+      SQLITE_OK) {
+    throw_sqlite_error(db_, "bind");
+  }
+  return *this;
+}
+
 Statement& Statement::bind(int index, const std::optional<double>& value) {
   return value ? bind(index, *value) : bind_null(index);
 }
@@ -168,6 +177,14 @@ Savepoint::~Savepoint() {
 void Savepoint::release() {
   exec(db_, "RELEASE " + name_);
   open_ = false;
+}
+
+ReadTransaction::ReadTransaction(sqlite3* db) : db_(db), owner_(sqlite3_get_autocommit(db) != 0) {
+  if (owner_) exec(db_, "BEGIN");
+}
+
+ReadTransaction::~ReadTransaction() {
+  if (owner_) sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr);
 }
 
 }  // namespace autoexp::recorder::internal

@@ -51,7 +51,11 @@ class Statement {
   Statement& bind(int index, std::int64_t value);
   Statement& bind(int index, int value) { return bind(index, static_cast<std::int64_t>(value)); }
   Statement& bind(int index, double value);
+  /// Binds a copy of `value`.
   Statement& bind(int index, std::string_view value);
+  /// Binds `value` without copying: it must stay alive and unchanged until the next
+  /// step()/run()/reset() finished.
+  Statement& bind_static(int index, std::string_view value);
   Statement& bind(int index, const std::optional<double>& value);
   Statement& bind_null(int index);
 
@@ -94,6 +98,20 @@ class Savepoint {
   sqlite3* db_;
   std::string name_;
   bool open_ = true;
+};
+
+/// Holds one read transaction over several statements (so that SQLite takes its locks and
+/// validates its page cache once, not per statement). Does nothing inside a transaction.
+class ReadTransaction {
+ public:
+  explicit ReadTransaction(sqlite3* db);
+  ~ReadTransaction();
+  ReadTransaction(const ReadTransaction&) = delete;
+  ReadTransaction& operator=(const ReadTransaction&) = delete;
+
+ private:
+  sqlite3* db_;
+  bool owner_;
 };
 
 }  // namespace autoexp::recorder::internal

@@ -195,6 +195,44 @@ TEST_CASE("recorder stats: Table 7.2 of the thesis memory", "[recorder][stats]")
   CHECK(one.contexts == 29);
 }
 
+TEST_CASE("recorder stats: summary rows and the task tree give the same table",
+          "[recorder][stats]") {
+  ScratchDir dir;
+  ManualClock clock;
+  {
+    RecorderOptions options;
+    options.episode_db = dir / "episode.db";
+    options.clock = clock.function();
+    Recorder rec(std::move(options));
+    for (int i = 0; i < 20; ++i) {
+      auto nav = rec.begin_context("NAVIGATE");
+      clock.now += 0.5 + 0.1 * i;
+      if (i % 3 == 0) nav.fail(i % 2 ? "LocationNotReached" : "Collision");
+    }
+  }
+  // episode.db has no summary rows (read from em_contexts); the archive has them.
+  auto episode = internal::open_database(dir / "episode.db", internal::OpenMode::kReadOnly);
+  auto archive = internal::open_database(dir / "archive.db", internal::OpenMode::kCreate);
+  ensure_schema(archive.get());
+  ingest_episode(archive.get(), dir / "episode.db", "a");
+  ingest_episode(archive.get(), dir / "episode.db", "b");
+  const auto direct = compute_stats(episode.get());
+  const auto summarized = compute_stats(archive.get());
+  REQUIRE(direct.rows.size() == 1);
+  REQUIRE(summarized.rows.size() == 1);
+  CHECK(direct.rows[0].occurrences == 20);
+  CHECK(summarized.rows[0].occurrences == 40);
+  CHECK(direct.rows[0].histogram == summarized.rows[0].histogram);
+  CHECK(direct.rows[0].min_s == summarized.rows[0].min_s);
+  CHECK(direct.rows[0].max_s == summarized.rows[0].max_s);
+  CHECK(direct.rows[0].failures ==
+        std::map<std::string, std::int64_t>{{"Collision", 4}, {"LocationNotReached", 3}});
+  CHECK(summarized.rows[0].failures ==
+        std::map<std::string, std::int64_t>{{"Collision", 8}, {"LocationNotReached", 6}});
+  CHECK(compute_stats(archive.get(), "NAVIGATE").rows.size() == 1);
+  CHECK(compute_stats(archive.get(), "OTHER").rows.empty());
+}
+
 TEST_CASE("recorder stats: the histogram follows Equation 7.1", "[recorder][stats]") {
   ScratchDir dir;
   ManualClock clock;
