@@ -49,6 +49,8 @@ CREATE TABLE IF NOT EXISTS episodes (
   failure_detail  TEXT,                  -- e.g. the checklist item missing, the quit hook
   task_outcome    TEXT,                  -- outcome recorded in episode.db, if ingested
   ingested        INTEGER NOT NULL DEFAULT 0,  -- 1 once episode.db was copied in
+  em_episode_id   INTEGER,               -- the recorder's id of the ingested memory
+  ingest_error    TEXT,                  -- why episode.db could not be ingested, if so
   UNIQUE (campaign_id, episode_index)
 );
 CREATE INDEX IF NOT EXISTS episodes_by_status ON episodes(campaign_id, status);
@@ -66,7 +68,19 @@ CREATE TABLE IF NOT EXISTS episode_attempts (
   output_tail    TEXT NOT NULL DEFAULT '',    -- last lines of all worker output
   failure_worker TEXT,
   failure_detail TEXT,
+  backend_job    TEXT,                   -- Slurm: "s<submission>:<array task>"; NULL = local
   UNIQUE (episode_id, attempt)
+);
+
+-- Slurm backend: one row per job-array submission.
+CREATE TABLE IF NOT EXISTS slurm_submissions (
+  id           INTEGER PRIMARY KEY,
+  campaign_id  INTEGER NOT NULL REFERENCES campaigns(id),
+  job_name     TEXT NOT NULL,            -- autoexp-c<campaign>-s<id>, to find it again
+  job_id       TEXT,                     -- set once sbatch answered
+  manifest     TEXT NOT NULL,            -- JSON file the array tasks read
+  tasks        INTEGER NOT NULL,
+  submitted_at REAL NOT NULL
 );
 
 -- One row per worker or cleaner process of an attempt.
