@@ -72,7 +72,8 @@ class Recorder;
 /// exception unwinds the scope, with the failure class of the newest failure added (or
 /// rethrown) in it or below it and not caught since, or "UnhandledException" if there is
 /// none. succeed()/fail()/end() end it explicitly. Ending a context first ends its open
-/// children (with failure class "Aborted"). Move-only; use on the recorder's plan thread.
+/// children (with failure class "Aborted"). Move-only; use on the recorder's plan thread;
+/// must not outlive its Recorder.
 class ContextScope {
  public:
   ContextScope(ContextScope&& other) noexcept;

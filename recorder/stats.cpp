@@ -80,7 +80,7 @@ std::string histogram_cell(const TaskTypeStats& row) {
 
 StatsTable compute_stats(sqlite3* db, std::string_view task_type) {
   internal::ReadTransaction transaction(db);
-  internal::require_schema(db);
+  const int version = internal::require_schema(db);
   StatsTable table;
   {
     Statement count(db, "SELECT count(*) FROM em_episodes");
@@ -96,7 +96,7 @@ StatsTable compute_stats(sqlite3* db, std::string_view task_type) {
     std::map<std::string, std::int64_t> failures;
   };
   std::map<std::string, Accumulator> by_type;
-  {
+  if (version >= 2) {
     Statement summary(db, task_type.empty()
                               ? "SELECT task_type, occurrences, durations, failures FROM "
                                 "em_task_summary"
@@ -119,7 +119,8 @@ StatsTable compute_stats(sqlite3* db, std::string_view task_type) {
   }
   {
     std::vector<std::int64_t> unsummarized;
-    Statement list(db, "SELECT id FROM em_episodes WHERE summarized = 0 ORDER BY id");
+    Statement list(db, version >= 2 ? "SELECT id FROM em_episodes WHERE summarized = 0 ORDER BY id"
+                                    : "SELECT id FROM em_episodes ORDER BY id");
     while (list.step()) unsummarized.push_back(list.column_int64(0));
     Statement scan(db, std::string("SELECT task_type, end_sim - start_sim FROM em_contexts "
                                    "WHERE episode_id = ?1") +

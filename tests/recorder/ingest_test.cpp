@@ -9,6 +9,7 @@
 #include "recorder/episode_data.h"
 #include "recorder/error.h"
 #include "recorder/recorder.h"
+#include "recorder/stats.h"
 #include "test_util.h"
 
 using namespace autoexp::recorder;
@@ -175,4 +176,32 @@ TEST_CASE("recorder ingest: ensure_schema is idempotent and checks the version",
   CHECK(query_int(archive.get(), "SELECT count(*) FROM em_schema") == 1);
   internal::exec(archive.get(), "UPDATE em_schema SET version = 999");
   CHECK_THROWS_WITH(ensure_schema(archive.get()), Catch::Contains("version 999"));
+}
+
+TEST_CASE("recorder ingest: ensure_schema upgrades a version-1 archive", "[recorder][ingest]") {
+  ScratchDir dir;
+  record_sample(dir / "episode.db", "success");
+  {
+    // A version-1 archive holding one memory, as the first release wrote it.
+    auto old = make_archive(dir / "archive.db");
+    ingest_episode(old.get(), dir / "episode.db", "old");
+    internal::exec(old.get(),
+                   "DROP TABLE em_task_summary; ALTER TABLE em_episodes DROP COLUMN summarized; "
+                   "UPDATE em_schema SET version = 1;");
+  }
+  {
+    // Read-only users still read it, statistics from the task tree.
+    auto ro = internal::open_database(dir / "archive.db", internal::OpenMode::kReadOnly);
+    CHECK(compute_stats(ro.get()).contexts == 3);
+    CHECK(list_episodes(ro.get()).size() == 1);
+  }
+  auto archive = internal::open_database(dir / "archive.db", internal::OpenMode::kReadWrite);
+  ensure_schema(archive.get());
+  CHECK(query_int(archive.get(), "SELECT version FROM em_schema") == 2);
+  ingest_episode(archive.get(), dir / "episode.db", "new");
+  const auto table = compute_stats(archive.get());
+  CHECK(table.episodes == 2);
+  CHECK(table.contexts == 6);
+  CHECK(query_int(archive.get(), "SELECT summarized FROM em_episodes WHERE source_key = 'old'") ==
+        0);
 }
