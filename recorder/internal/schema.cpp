@@ -36,6 +36,18 @@ int require_schema(sqlite3* db) {
 namespace autoexp::recorder {
 
 void ensure_schema(sqlite3* db) {
+  // Fast path (the supervisor calls this before every ingest): already current.
+  {
+    sqlite3_stmt* raw = nullptr;
+    if (sqlite3_prepare_v2(db, "SELECT version FROM em_schema", -1, &raw, nullptr) == SQLITE_OK) {
+      const bool current = sqlite3_step(raw) == SQLITE_ROW &&
+                           sqlite3_column_int64(raw, 0) == internal::kSchemaVersion;
+      sqlite3_finalize(raw);
+      if (current) return;
+    } else {
+      sqlite3_finalize(raw);
+    }
+  }
   internal::Savepoint savepoint(db, "recorder_ensure_schema");
   internal::exec(db, internal::schema_sql());
   internal::Statement count(db, "SELECT count(*) FROM em_schema");

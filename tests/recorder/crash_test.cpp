@@ -29,6 +29,7 @@ namespace {
   options.clock = [&t] { return t; };
   options.commit_period = std::chrono::milliseconds(10);
   Recorder rec(std::move(options));
+  auto episode = rec.begin_context("EPISODE");  // open in every committed state
   for (long i = 0;; ++i) {
     auto outer = rec.begin_context("OUTER");
     outer.rtp("i", static_cast<double>(i));
@@ -57,8 +58,20 @@ TEST_CASE("recorder crash: a SIGKILLed recorder leaves a readable, incomplete ep
       ::_exit(3);
     }
   }
-  // Let it record for a while, then kill it without warning.
-  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  // Let it record until a few hundred contexts are committed (however busy the machine
+  // is), then kill it without warning.
+  const auto committed = [&file] {
+    try {
+      auto db = internal::open_database(file, internal::OpenMode::kReadOnly);
+      return query_int(db.get(), "SELECT count(*) FROM em_contexts");
+    } catch (const std::exception&) {
+      return 0LL;  // not created yet
+    }
+  };
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (committed() < 300 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   REQUIRE(::kill(child, SIGKILL) == 0);
   int status = 0;
   REQUIRE(::waitpid(child, &status, 0) == child);
@@ -71,7 +84,7 @@ TEST_CASE("recorder crash: a SIGKILLed recorder leaves a readable, incomplete ep
     CHECK(query_int(db.get(), "SELECT complete FROM em_episodes") == 0);
     const auto contexts = query_int(db.get(), "SELECT count(*) FROM em_contexts");
     INFO("contexts recorded before the kill: " << contexts);
-    CHECK(contexts > 100);
+    CHECK(contexts >= 300);
     // Some contexts were open when the process died.
     CHECK(query_int(db.get(), "SELECT count(*) FROM em_contexts WHERE end_sim IS NULL") >= 1);
   }
@@ -81,5 +94,5 @@ TEST_CASE("recorder crash: a SIGKILLed recorder leaves a readable, incomplete ep
   ensure_schema(archive.get());
   const auto result = ingest_episode(archive.get(), file, "campaign 1 episode 0");
   CHECK_FALSE(result.complete);
-  CHECK(result.task_count > 100);
+  CHECK(result.task_count >= 300);
 }
