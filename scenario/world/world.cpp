@@ -111,9 +111,12 @@ void World::check_interpenetration() const {
   const mjModel* m = model_.get();
   const mjData* d = data_.get();
   std::string problems;
+  std::vector<std::pair<int, int>> reported;
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& c = d->contact[i];
-    if (c.dist < -0.001) {
+    const std::pair<int, int> pair{c.geom1, c.geom2};
+    if (c.dist < -0.001 && std::find(reported.begin(), reported.end(), pair) == reported.end()) {
+      reported.push_back(pair);
       auto name = [&](int g) {
         const char* n = mj_id2name(m, mjOBJ_GEOM, g);
         return n ? std::string(n) : fmt::format("geom {}", g);
