@@ -4,11 +4,14 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 
+#include "learners/random.h"
 #include "scenario/knowledge/knowledge.h"
 #include "scenario/world/scene.h"
+#include "scenario/world/task_sampler.h"
 
 namespace autoexp::scenario::tablesetter {
 namespace {
@@ -48,8 +51,112 @@ void add_objects_xml(CLI::App& app) {
   });
 }
 
+void print_tasks(const Problem& problem, const std::vector<Task>& tasks) {
+  std::string who;
+  for (const auto& a : problem.attendants) who += (who.empty() ? "" : ",") + a;
+  std::cout << fmt::format("# {} {} {} at {}: {} tasks\n", who, problem.day, problem.meal,
+                           problem.table, tasks.size());
+  for (const auto& t : tasks) {
+    std::cout << to_string(t.object) << "\t" << to_string(t.destination) << "\n";
+  }
+}
+
+void add_tasks(CLI::App& app) {
+  auto* cmd = app.add_subcommand("tasks",
+                                 "print the fetch-and-place tasks of a problem (thesis Table 7.1)");
+  struct Args {
+    std::vector<std::string> attendants;
+    std::string day, meal, table, knowledge;
+    bool json = false;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("--attendants", args->attendants, "who attends (e.g. mary,tim)")
+      ->required()
+      ->delimiter(',');
+  cmd->add_option("--day", args->day, "day of the week (monday .. sunday)")->required();
+  cmd->add_option("--meal", args->meal, "breakfast, lunch or dinner")->required();
+  cmd->add_option("--table", args->table, "table to set (default: sampler.yaml table)");
+  cmd->add_flag("--json", args->json, "print JSON instead of designators");
+  cmd->add_option("--knowledge", args->knowledge, "knowledge directory");
+  cmd->callback([args] {
+    const KnowledgeBase kb = load_knowledge(args->knowledge);
+    Problem problem;
+    problem.day = args->day;
+    problem.meal = args->meal;
+    problem.table = args->table.empty() ? kb.sampler_rules().table : args->table;
+    // in the order of the guests list
+    for (const auto& g : kb.sampler_rules().guests) {
+      if (std::find(args->attendants.begin(), args->attendants.end(), g) !=
+          args->attendants.end()) {
+        problem.attendants.push_back(g);
+      }
+    }
+    for (const auto& a : args->attendants) {
+      if (std::find(problem.attendants.begin(), problem.attendants.end(), a) ==
+          problem.attendants.end()) {
+        problem.attendants.push_back(a);  // unknown: validation reports it
+      }
+    }
+    std::vector<Task> tasks;
+    try {
+      tasks = tasks_for(kb, problem);
+    } catch (const ProblemError& e) {
+      fail(e.what());
+    }
+    if (args->json) {
+      std::cout << to_json(problem, tasks).dump(2) << "\n";
+    } else {
+      print_tasks(problem, tasks);
+    }
+  });
+}
+
+void add_sample_problems(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "sample-problems",
+      "sample table-setting problems (Algorithm 7.11 with the stated rules) and their tasks");
+  struct Args {
+    int count = 10;
+    std::uint64_t seed = 0;
+    bool json = false;
+    std::string knowledge;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("--count", args->count, "number of problems")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", args->seed,
+                  "campaign seed; problem i uses the 'problem' stream of episode seed i");
+  cmd->add_flag("--json", args->json, "print a JSON array");
+  cmd->add_option("--knowledge", args->knowledge, "knowledge directory");
+  cmd->callback([args] {
+    const KnowledgeBase kb = load_knowledge(args->knowledge);
+    nlohmann::json all = nlohmann::json::array();
+    for (int i = 0; i < args->count; ++i) {
+      const std::uint64_t seed = autoexp::episode_seed(args->seed, static_cast<std::uint64_t>(i));
+      Rng rng(autoexp::stream_seed(seed, "problem"));
+      const Problem problem = sample_problem(kb, rng);
+      const std::vector<Task> tasks = tasks_for(kb, problem);
+      if (args->json) {
+        nlohmann::json entry = to_json(problem, tasks);
+        entry["index"] = i;
+        entry["seed"] = seed;
+        all.push_back(entry);
+      } else {
+        std::string who;
+        for (const auto& a : problem.attendants) who += (who.empty() ? "" : ",") + a;
+        std::cout << fmt::format("{}\t{}\t{}\t{}\t{} tasks\n", i, who, problem.day, problem.meal,
+                                 tasks.size());
+      }
+    }
+    if (args->json) std::cout << all.dump(2) << "\n";
+  });
+}
+
 }  // namespace
 
-void add_commands(CLI::App& app) { add_objects_xml(app); }
+void add_commands(CLI::App& app) {
+  add_tasks(app);
+  add_sample_problems(app);
+  add_objects_xml(app);
+}
 
 }  // namespace autoexp::scenario::tablesetter
