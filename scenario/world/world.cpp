@@ -361,11 +361,28 @@ bool World::is_open(const std::string& container) const {
 
 void World::set_opening_degree(const std::string& container, double degree) {
   const Container& c = kb_->container(container);
+  mjModel* m = model_.get();
+  mjData* d = data_.get();
   const int j = joint_id(c.joint);
-  data_->qpos[model_->jnt_qposadr[j]] = c.joint_value(degree);
-  data_->qvel[model_->jnt_dofadr[j]] = 0.0;
+  const double before = d->qpos[m->jnt_qposadr[j]];
+  const double after = c.joint_value(degree);
+  // a drawer carries what lies in it: move those objects along with it
+  if (c.kind == Container::Kind::kPrismatic) {
+    const int drawer = m->jnt_bodyid[j];
+    for (std::size_t i = 0; i < state_.size(); ++i) {
+      const std::string where = location_at(object_pose(spec_.objects[i].name).position);
+      if (where.empty() || where == "floor") continue;
+      const Location& l = kb_->location(where);
+      if (l.container != container || m->site_bodyid[site_id(l.site)] != drawer) continue;
+      for (int k = 0; k < 3; ++k) {
+        d->qpos[state_[i].qpos + k] += (after - before) * d->xaxis[3 * j + k];
+      }
+    }
+  }
+  d->qpos[m->jnt_qposadr[j]] = after;
+  d->qvel[m->jnt_dofadr[j]] = 0.0;
   wake_all();
-  mj_forward(model_.get(), data_.get());
+  mj_forward(m, d);
 }
 
 Pose World::site_pose(const std::string& site) const {
@@ -427,6 +444,42 @@ void World::set_base(const Vec3& pose) {
     if (actuator >= 0) data_->ctrl[actuator] = 0.0;
   }
   wake_all();
+}
+
+bool World::point_head(const Vec3& target) {
+  mjModel* m = model_.get();
+  mjData* d = data_.get();
+  const int pan = joint_id("head_pan_joint"), tilt = joint_id("head_tilt_joint");
+  const int camera = mj_name2id(m, mjOBJ_CAMERA, "head_camera");
+  if (camera < 0) throw std::runtime_error("the scene has no head_camera");
+  bool clipped = false;
+  for (int it = 0; it < 6; ++it) {
+    mj_kinematics(m, d);
+    mj_camlight(m, d);
+    const mjtNum* c = d->cam_xpos + 3 * camera;
+    const mjtNum* R = d->cam_xmat + 9 * camera;
+    const double fwd[3] = {-R[2], -R[5], -R[8]};  // the camera looks along its -z
+    const double dir[3] = {target[0] - c[0], target[1] - c[1], target[2] - c[2]};
+    double yaw_error = std::atan2(dir[1], dir[0]) - std::atan2(fwd[1], fwd[0]);
+    yaw_error = std::atan2(std::sin(yaw_error), std::cos(yaw_error));
+    const double pitch_error = std::atan2(-dir[2], std::hypot(dir[0], dir[1])) -
+                               std::atan2(-fwd[2], std::hypot(fwd[0], fwd[1]));
+    clipped = false;
+    for (const auto& [j, delta] : {std::pair{pan, yaw_error}, std::pair{tilt, pitch_error}}) {
+      const double lo = m->jnt_range[2 * j], hi = m->jnt_range[2 * j + 1];
+      const double wanted = d->qpos[m->jnt_qposadr[j]] + delta;
+      d->qpos[m->jnt_qposadr[j]] = std::clamp(wanted, lo, hi);
+      clipped = clipped || wanted < lo - 1e-6 || wanted > hi + 1e-6;
+    }
+  }
+  for (const char* name : {"head_pan_joint", "head_tilt_joint"}) {
+    const int a = mj_name2id(m, mjOBJ_ACTUATOR, name);
+    const int j = joint_id(name);
+    d->qvel[m->jnt_dofadr[j]] = 0.0;
+    if (a >= 0) d->ctrl[a] = d->qpos[m->jnt_qposadr[j]];
+  }
+  mj_forward(m, d);
+  return !clipped;
 }
 
 }  // namespace autoexp::scenario

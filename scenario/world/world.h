@@ -108,7 +108,8 @@ class World {
   double opening_degree(const std::string& container) const;
   /// True when the container is open at least its open-degree.
   bool is_open(const std::string& container) const;
-  /// Sets a container's opening kinematically (tests, scene set-up) and wakes objects nearby.
+  /// Sets a container's opening kinematically (tests, scene set-up); a drawer carries the
+  /// objects lying in it. Wakes all objects.
   void set_opening_degree(const std::string& container, double degree);
   /// World pose of a site (regions, seats, handles, TCPs). Throws std::out_of_range.
   Pose site_pose(const std::string& site) const;
@@ -125,6 +126,9 @@ class World {
   void set_arm(Arm arm, const ArmJoints& q);
   /// Sets the base pose kinematically (set-up and tests); velocities are zeroed.
   void set_base(const Vec3& pose);
+  /// Turns the head kinematically (joints and position targets) so that the head camera looks
+  /// at `target` (world); returns false when a joint limit kept it from getting there.
+  bool point_head(const Vec3& target);
 
  private:
   struct ObjectState {
