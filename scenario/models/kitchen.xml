@@ -18,7 +18,7 @@
   </visual>
   <asset>
     <texture name="floor_tex" type="2d" builtin="checker" rgb1="0.78 0.76 0.72" rgb2="0.68 0.66 0.62" width="256" height="256"/>
-    <material name="floor_mat" texture="floor_tex" texrepeat="12 10" reflectance="0.05"/>
+    <material name="floor_mat" texture="floor_tex" texrepeat="12 10" reflectance="0"/>
     <material name="wall_mat" rgba="0.9 0.89 0.86 1"/>
     <texture name="sky" type="skybox" builtin="gradient" rgb1="0.9 0.92 0.95" rgb2="0.6 0.65 0.7" width="64" height="64"/>
   </asset>
@@ -49,7 +49,7 @@
   <worldbody>
     <light name="ceiling_light" pos="0 0 3.2" dir="0 0 -1" directional="true" diffuse="0.5 0.5 0.48" specular="0.1 0.1 0.1" castshadow="false"/>
     <light name="lamp" pos="0.5 0 2.8" dir="0 0 -1" diffuse="0.35 0.35 0.33" castshadow="true" cutoff="80" exponent="1"/>
-    <camera name="overview" pos="2.7 -2.3 2.6" xyaxes="0.64 0.77 0 -0.45 0.37 0.81" fovy="70"/>
+    <camera name="overview" pos="2.95 -0.5 3.5" xyaxes="0.174 0.985 0 -0.614 0.109 0.782" fovy="68"/>
     <camera name="top" pos="0 0 7.0" xyaxes="1 0 0 0 1 0" fovy="45"/>
     <!-- floor and walls (planes facing into the room): room x -3..3, y -2.5..2.5 -->
     <geom name="floor" type="plane" class="furniture" size="3 2.5 0.1" material="floor_mat" rgba="1 1 1 1"/>
@@ -175,6 +175,7 @@
       <geom name="cabinet_1_plinth" type="box" pos="0.91 2.23 0.05" size="0.31 0.27 0.05" class="decor" rgba="0.55 0.56 0.58 1"/>
       <geom name="cabinet_1_back" type="box" pos="0.91 2.48 0.46" size="0.31 0.02 0.36" class="decor" rgba="0.93 0.93 0.9 1"/>
       <geom name="cabinet_1_front" type="box" pos="0.9 1.89 0.46" size="0.29 0.01 0.36" rgba="0.88 0.87 0.82 1"/>
+      <geom name="cabinet_1_side_e" type="box" pos="1.2 2.2 0.41" size="0.01 0.3 0.41" rgba="0.93 0.93 0.9 1"/>
       <geom name="cabinet_1_knob" type="box" pos="0.7 1.865 0.7" size="0.01 0.015 0.05" class="decor" rgba="0.25 0.25 0.27 1"/>
     </body>
     <body name="sink_area" childclass="furniture">

@@ -5,13 +5,18 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "learners/random.h"
 #include "scenario/knowledge/knowledge.h"
+#include "scenario/world/render.h"
 #include "scenario/world/scene.h"
+#include "scenario/world/scene_sampler.h"
 #include "scenario/world/task_sampler.h"
+#include "scenario/world/world.h"
 
 namespace autoexp::scenario::tablesetter {
 namespace {
@@ -151,9 +156,85 @@ void add_sample_problems(CLI::App& app) {
   });
 }
 
+void add_render(CLI::App& app) {
+  auto* cmd = app.add_subcommand("render", "render the kitchen scene to a PNG (headless)");
+  struct Args {
+    std::string out, camera = "overview", variance, knowledge, look_at;
+    int width = 1280, height = 960;
+    std::optional<std::uint64_t> seed;
+    double time = 0.0;
+    bool no_shadows = false, open = false, set_table = false;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("--out", args->out, "PNG file to write")->required();
+  cmd->add_option("--camera", args->camera, "overview, top or head_camera");
+  cmd->add_option("--width", args->width, "pixels")->check(CLI::Range(16, 1280));
+  cmd->add_option("--height", args->height, "pixels")->check(CLI::Range(16, 960));
+  cmd->add_option("--seed", args->seed,
+                  "sample the episode scene of this seed (default: the default scene)");
+  cmd->add_option("--variance", args->variance, "task variance JSON for the sampled scene");
+  cmd->add_option("--look-at", args->look_at, "point the head camera at x,y,z (m)");
+  cmd->add_option("--time", args->time, "simulate this long (s) before rendering");
+  cmd->add_flag("--no-shadows", args->no_shadows, "faster, flatter images");
+  cmd->add_flag("--open", args->open, "open every drawer and door to show what is inside");
+  cmd->add_flag("--set-table", args->set_table,
+                "show the goal: the episode's tableware at its places on the table");
+  cmd->add_option("--knowledge", args->knowledge, "knowledge directory");
+  cmd->callback([args] {
+    const KnowledgeBase kb = load_knowledge(args->knowledge);
+    SceneSpec spec = default_scene_spec();
+    if (args->seed || !args->variance.empty()) {
+      nlohmann::json variance = nlohmann::json::object();
+      if (!args->variance.empty()) {
+        try {
+          variance = nlohmann::json::parse(args->variance);
+        } catch (const nlohmann::json::parse_error& e) {
+          fail(std::string("--variance is not valid JSON: ") + e.what());
+        }
+      }
+      try {
+        const KitchenLayout layout(kb);
+        const EpisodeSetup e = sample_episode(kb, layout, variance, args->seed.value_or(0));
+        spec = args->set_table ? goal_scene(kb, layout, e.tasks) : e.scene;
+      } catch (const ProblemError& e) {
+        fail(e.what());
+      }
+    } else if (args->set_table) {
+      const KitchenLayout layout(kb);
+      const Problem both{{"mary", "tim"}, "sunday", "breakfast", kb.sampler_rules().table};
+      spec = goal_scene(kb, layout, tasks_for(kb, both));
+    }
+    try {
+      World world(kb, spec);
+      if (args->open) {
+        for (const auto& c : kb.containers()) world.set_opening_degree(c, 1.0);
+      }
+      if (!args->look_at.empty()) {
+        Vec3 target{};
+        if (std::sscanf(args->look_at.c_str(), "%lf,%lf,%lf", &target[0], &target[1], &target[2]) !=
+            3) {
+          fail("--look-at: expected x,y,z in metres, got '" + args->look_at + "'");
+        }
+        world.point_head(target);
+      }
+      world.step(static_cast<int>(args->time / world.model()->opt.timestep));
+      Renderer renderer(world.model(), args->width, args->height);
+      renderer.set_shadows(!args->no_shadows);
+      write_png(
+          renderer.render(world.data(), args->camera == "head" ? "head_camera" : args->camera),
+          args->out);
+    } catch (const std::out_of_range& e) {
+      fail(e.what());
+    } catch (const std::runtime_error& e) {
+      fail(e.what(), 1);
+    }
+  });
+}
+
 }  // namespace
 
 void add_commands(CLI::App& app) {
+  add_render(app);
   add_tasks(app);
   add_sample_problems(app);
   add_objects_xml(app);

@@ -379,4 +379,45 @@ EpisodeSetup sample_episode(const KnowledgeBase& kb, const KitchenLayout& layout
   return e;
 }
 
+Placement destination_pose(const KnowledgeBase& kb, const KitchenLayout& layout, const Task& task,
+                           int anywhere_index) {
+  const KitchenLayout::Frame& seat = layout.seat(task.destination.seat);
+  double u = 0, v = 0;
+  if (task.destination.anywhere) {
+    // beyond the seat area, side by side
+    u = kb.seat_area().first.second + 0.14;
+    v = -0.2 + 0.2 * anywhere_index;
+  } else {
+    const auto [x, y] = kb.seat_region_box(task.destination.regions);
+    u = 0.5 * (x.first + x.second);
+    v = 0.5 * (y.first + y.second);
+  }
+  const double c = std::cos(seat.yaw), s = std::sin(seat.yaw);
+  Placement p;
+  p.position = {seat.pos[0] + c * u - s * v, seat.pos[1] + s * u + c * v, seat.pos[2] + 0.0005};
+  p.yaw = seat.yaw;
+  return p;
+}
+
+SceneSpec goal_scene(const KnowledgeBase& kb, const KitchenLayout& layout,
+                     const std::vector<Task>& tasks) {
+  SceneSpec spec;
+  spec.robot_start = kb.scene_config().robot_start;
+  std::map<std::string, int> index, anywhere;
+  for (const auto& t : tasks) {
+    const int k = t.destination.anywhere ? anywhere[t.destination.seat]++ : 0;
+    const Placement p = destination_pose(kb, layout, t, k);
+    ObjectInstance o;
+    o.name = fmt::format("{}_{}", t.object.type, index[t.object.type]++);
+    o.type = t.object.type;
+    o.location = kb.table(t.destination.table).locations.front();
+    o.position = p.position;
+    o.yaw = p.yaw;
+    o.usual = kb.is_usual_location(o.type, o.location);
+    o.role = "needed";
+    spec.objects.push_back(o);
+  }
+  return spec;
+}
+
 }  // namespace autoexp::scenario

@@ -65,6 +65,22 @@ SceneSpec sample_scene(const KnowledgeBase& kb, const KitchenLayout& layout, con
                        const std::vector<Task>& tasks, const SceneVariance& variance, Rng& rng,
                        int* unplaced = nullptr);
 
+/// Where an object is put: world position of its frame (bottom centre) and yaw (rad).
+struct Placement {
+  Vec3 position{};
+  double yaw = 0;
+};
+
+/// The centre of a task's destination: its seat region's centre on the table, the object
+/// turned with the seat (x away from the person); for "anywhere" objects the `anywhere_index`-th
+/// spot beyond the seat area. Throws std::out_of_range for unknown seats.
+Placement destination_pose(const KnowledgeBase& kb, const KitchenLayout& layout, const Task& task,
+                           int anywhere_index);
+
+/// The set table (thesis Figure 7.2): every task's object at its destination, nothing else.
+SceneSpec goal_scene(const KnowledgeBase& kb, const KitchenLayout& layout,
+                     const std::vector<Task>& tasks);
+
 /// Everything an episode starts from: the problem, its tasks and the kitchen.
 struct EpisodeSetup {
   Problem problem;
