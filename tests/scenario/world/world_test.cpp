@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "scenario/world/scene.h"
+#include "scenario/world/scene_sampler.h"
 
 using namespace autoexp::scenario;
 
@@ -156,6 +157,20 @@ TEST_CASE("world: nothing at rest drifts more than 1 mm in 60 s", "[world][slow]
   for (const auto& c : kb().containers()) {
     INFO(c);
     CHECK(w.opening_degree(c) < 0.01);
+  }
+}
+
+TEST_CASE("world: a sampled scene stays at rest for 60 s", "[world][slow]") {
+  const KitchenLayout layout(kb());
+  const auto e = sample_episode(kb(), layout, {{"object-availability-factor", 2.0}}, 3);
+  World w(kb(), e.scene, no_sleep());
+  std::vector<Vec3> start;
+  for (const auto& o : w.objects()) start.push_back(w.object_pose(o.name).position);
+  REQUIRE(start.size() >= 10);
+  w.step(30000);
+  for (std::size_t i = 0; i < start.size(); ++i) {
+    INFO(w.objects()[i].name << " at " << w.objects()[i].location);
+    CHECK(distance(start[i], w.object_pose(w.objects()[i].name).position) < 0.001);
   }
 }
 
