@@ -1,0 +1,287 @@
+// Embodiment core: planning-scene bookkeeping, navigation, torso, head and free arm motions.
+#include "scenario/process/embodiment.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "learners/random.h"
+
+namespace autoexp::scenario {
+using planner::MotionStatus;
+using planner::Pose;
+
+Embodiment::Embodiment(planner::Physics physics, const planner::RobotConfig& robot,
+                       std::uint64_t seed, ProcessConfig config)
+    : config_(std::move(config)),
+      controller_(std::move(physics), robot),
+      scene_(controller_.model(), robot, config_.scene),
+      arm_planner_(scene_),
+      held_(static_cast<std::size_t>(controller_.robot().arm_count())),
+      seed_(seed) {
+  scene_.sync(data());
+  base_planner_ = std::make_unique<planner::BasePlanner>(scene_);
+}
+
+const std::string& Embodiment::arm_name(int arm) const {
+  return robot().config().arms.at(static_cast<std::size_t>(arm)).name;
+}
+
+const std::string& Embodiment::held_object(int arm) const {
+  return held_.at(static_cast<std::size_t>(arm)).object;
+}
+
+double Embodiment::in_hand_displacement(int arm) const {
+  const Held& h = held_.at(static_cast<std::size_t>(arm));
+  return h.monitor ? h.monitor->max_displacement() : 0.0;
+}
+
+std::uint64_t Embodiment::next_seed() {
+  return stream_seed(seed_, fmt::format("motion{}", queries_++));
+}
+
+Outcome Embodiment::begin(const std::string& primitive, int arm, const std::string& object) const {
+  Outcome o;
+  o.primitive = primitive;
+  if (arm >= 0) o.arm = arm_name(arm);
+  o.object = object;
+  o.start_time = controller_.time();
+  return o;
+}
+
+Outcome& Embodiment::finish(Outcome& outcome) {
+  outcome.end_time = controller_.time();
+  log_.push_back(outcome);
+  return outcome;
+}
+
+Pose Embodiment::true_pose(const std::string& body) {
+  return planner::body_pose(data(), scene_.body_id(body));
+}
+
+planner::Monitor Embodiment::transport_monitor() {
+  return [this]() -> std::optional<std::string> {
+    for (auto& h : held_)
+      if (h.monitor)
+        if (auto reason = h.monitor->check()) return fmt::format("{}: {}", h.object, *reason);
+    return std::nullopt;
+  };
+}
+
+Outcome Embodiment::execute_arm(Outcome outcome, const planner::ArmPlanResult& plan) {
+  outcome.motion = plan.status;
+  if (plan.status != MotionStatus::kSuccess) {
+    outcome.failure = manipulation_failure(plan.status);
+    outcome.detail = plan.detail;
+    return finish(outcome);
+  }
+  const planner::ArmModel& a = robot().arm(plan.path.arm);
+  const auto trajectory =
+      planner::Trajectory::from_path(plan.path.waypoints, a.max_velocity, a.max_acceleration);
+  const auto result =
+      controller_.follow_arm(plan.path.arm, trajectory, config_.arm_tracking, transport_monitor());
+  outcome.motion = result.status;
+  if (result.aborted) {
+    outcome.failure = Failure::kObjectLost;
+    outcome.detail = result.detail;
+  } else if (result.status != MotionStatus::kSuccess) {
+    outcome.failure = Failure::kControlFailed;
+    outcome.detail = result.detail;
+  }
+  return finish(outcome);
+}
+
+Outcome Embodiment::reach(int arm, const Pose& tcp, const std::string& primitive,
+                          const std::string& object) {
+  Outcome o = begin(primitive, arm, object.empty() ? held_object(arm) : object);
+  o.pose = tcp;
+  sync();
+  planner::ArmPlannerOptions options = config_.arm_planning;
+  options.seed = next_seed();
+  planner::IkOptions ik = config_.ik;
+  const Eigen::VectorXd start = robot().arm_positions(data(), arm);
+  return execute_arm(o, arm_planner_.plan_to_pose(arm, start, tcp, options, ik));
+}
+
+Outcome Embodiment::reach_joints(int arm, const Eigen::VectorXd& q, const std::string& primitive) {
+  Outcome o = begin(primitive, arm, held_object(arm));
+  sync();
+  planner::ArmPlannerOptions options = config_.arm_planning;
+  options.seed = next_seed();
+  const Eigen::VectorXd start = robot().arm_positions(data(), arm);
+  return execute_arm(o, arm_planner_.plan_to_joints(arm, start, q, options));
+}
+
+Outcome Embodiment::move_linear(int arm, const Pose& tcp, const std::string& primitive, bool check,
+                                const std::vector<std::string>& ignore, const std::string& object) {
+  Outcome o = begin(primitive, arm, object.empty() ? held_object(arm) : object);
+  o.pose = tcp;
+  sync();
+  auto scope = scene_.without_objects(ignore);
+  planner::LinearMotionOptions options = config_.linear;
+  options.check_collisions = check;
+  const Eigen::VectorXd start = robot().arm_positions(data(), arm);
+  return execute_arm(o, arm_planner_.plan_linear(arm, start, tcp, options, config_.ik));
+}
+
+Outcome Embodiment::park(int arm) { return reach_joints(arm, robot().arm(arm).park, "park"); }
+
+Pose Embodiment::carry_pose(int arm) {
+  sync();
+  const planner::BasePose base = robot().base_pose(data());
+  const planner::ArmModel& a = robot().arm(arm);
+  const int shoulder = model()->jnt_bodyid[a.joints.front().joint];
+  const double side = robot().config().arms.at(static_cast<std::size_t>(arm)).side;
+  const double z = data()->xpos[3 * shoulder + 2] + config_.carry_height;
+  const double c = std::cos(base.yaw);
+  const double s = std::sin(base.yaw);
+  const double fx = config_.carry_forward;
+  const double fy = side * config_.carry_sideways;
+  const Eigen::Vector3d point(base.x + c * fx - s * fy, base.y + s * fx + c * fy, z);
+  const std::string& object = held_object(arm);
+  if (object.empty())  // empty hand: TCP level, pointing ahead
+    return planner::make_pose_rpy(point, 0.0, 0.0, base.yaw);
+  // Holding something: the object sits at the carry point in the orientation it has now
+  // (upright, as it was grasped), and the TCP follows from the grasp.
+  Pose object_pose = true_pose(object);
+  object_pose.translation() = point;
+  const Pose tcp_to_object = a.hand_to_tcp.inverse() * scene_.attached_offset(object);
+  return object_pose * tcp_to_object.inverse();
+}
+
+Outcome Embodiment::carry(int arm) { return reach(arm, carry_pose(arm), "carry"); }
+
+Outcome Embodiment::navigate(const planner::BasePose& goal) {
+  Outcome o = begin("navigate", -1, "");
+  o.pose = planner::make_pose_rpy(Eigen::Vector3d(goal.x, goal.y, 0.0), 0.0, 0.0, goal.yaw);
+  // Arms that hold nothing go to their park pose first (the footprint the base plans for).
+  for (int a = 0; a < robot().arm_count(); ++a) {
+    if (!held_object(a).empty()) continue;
+    if ((robot().arm_positions(data(), a) - robot().arm(a).park).cwiseAbs().maxCoeff() < 0.02)
+      continue;
+    Outcome parked = park(a);
+    if (!parked.ok()) {
+      o.failure = parked.failure;
+      o.motion = parked.motion;
+      o.detail = "parking the " + parked.arm + " arm before driving: " + parked.detail;
+      return finish(o);
+    }
+  }
+  sync();
+  planner::BasePlannerOptions options = config_.base_planning;
+  options.seed = next_seed();
+  const planner::BasePose start = robot().base_pose(data());
+  const planner::BasePlanResult plan = base_planner_->plan(start, goal, options);
+  o.motion = plan.status;
+  if (plan.status != MotionStatus::kSuccess) {
+    o.failure = Failure::kLocationNotReached;
+    o.detail = plan.detail;
+    return finish(o);
+  }
+  std::vector<Eigen::VectorXd> path;
+  for (const auto& p : plan.path) path.push_back(Eigen::Vector3d(p.x, p.y, p.yaw));
+  const planner::BaseConfig& b = robot().config().base;
+  const auto trajectory = planner::Trajectory::from_path(
+      path, Eigen::Vector3d(b.max_speed, b.max_speed, b.max_yaw_rate),
+      Eigen::Vector3d(b.max_acceleration, b.max_acceleration, b.max_yaw_acceleration));
+  const auto result =
+      controller_.follow_base(trajectory, config_.base_tracking, transport_monitor());
+  o.motion = result.status;
+  if (result.aborted) {
+    o.failure = Failure::kObjectLost;
+    o.detail = result.detail;
+    return finish(o);
+  }
+  const planner::BasePose reached = robot().base_pose(data());
+  const double error = std::hypot(reached.x - goal.x, reached.y - goal.y);
+  const double yaw_error = std::abs(planner::wrap_angle(reached.yaw - goal.yaw));
+  if (result.status != MotionStatus::kSuccess || error > config_.navigation_tolerance ||
+      yaw_error > config_.navigation_yaw_tolerance) {
+    o.failure = Failure::kLocationNotReached;
+    o.detail = fmt::format("base stopped {:.3f} m / {:.3f} rad from the goal{}{}", error, yaw_error,
+                           result.detail.empty() ? "" : ": ", result.detail);
+  }
+  return finish(o);
+}
+
+Outcome Embodiment::move_torso(double height) {
+  Outcome o = begin("move-torso", -1, "");
+  if (!robot().has_torso()) {
+    o.failure = Failure::kManipulationPoseUnreachable;
+    o.detail = "the robot has no torso joint";
+    return finish(o);
+  }
+  const planner::JointRef& torso = robot().torso();
+  if (height < torso.lower || height > torso.upper) {
+    o.failure = Failure::kManipulationPoseUnreachable;
+    o.motion = MotionStatus::kNoIkSolution;
+    o.detail = fmt::format("torso height {:.3f} m outside [{:.3f}, {:.3f}]", height, torso.lower,
+                           torso.upper);
+    return finish(o);
+  }
+  std::vector<Eigen::VectorXd> path{Eigen::VectorXd::Constant(1, data()->qpos[torso.qpos]),
+                                    Eigen::VectorXd::Constant(1, height)};
+  const auto trajectory = planner::Trajectory::from_path(
+      path, Eigen::VectorXd::Constant(1, config_.torso_speed), Eigen::VectorXd::Constant(1, 0.2));
+  const auto result =
+      controller_.follow({torso}, trajectory, config_.arm_tracking, transport_monitor());
+  o.motion = result.status;
+  if (result.aborted)
+    o.failure = Failure::kObjectLost;
+  else if (result.status != MotionStatus::kSuccess)
+    o.failure = Failure::kControlFailed;
+  o.detail = result.detail;
+  return finish(o);
+}
+
+Outcome Embodiment::look_at(const Eigen::Vector3d& point) {
+  Outcome o = begin("look", -1, "");
+  o.pose = planner::make_pose(point, Eigen::Quaterniond::Identity());
+  if (!robot().has_head()) {
+    o.failure = Failure::kManipulationPoseUnreachable;
+    o.detail = "the robot has no pan/tilt head";
+    return finish(o);
+  }
+  const planner::JointRef& pan = robot().head_pan();
+  const planner::JointRef& tilt = robot().head_tilt();
+  const mjModel* m = model();
+  const mjData* d = data();
+  // Pan in the frame of the pan link's parent, tilt from the tilt joint's anchor.
+  const int pan_body = m->jnt_bodyid[pan.joint];
+  const int parent = m->body_parentid[pan_body];
+  const Pose parent_pose = planner::body_pose(d, parent);
+  const Eigen::Vector3d in_parent = parent_pose.inverse() * point;
+  const Eigen::Vector3d pan_origin(m->body_pos[3 * pan_body], m->body_pos[3 * pan_body + 1],
+                                   m->body_pos[3 * pan_body + 2]);
+  const Eigen::Vector3d rel = in_parent - pan_origin;
+  const double pan_angle = std::atan2(rel.y(), rel.x());
+  const int tilt_body = m->jnt_bodyid[tilt.joint];
+  const Eigen::Vector3d tilt_offset(m->body_pos[3 * tilt_body], m->body_pos[3 * tilt_body + 1],
+                                    m->body_pos[3 * tilt_body + 2]);
+  const double horizontal = std::hypot(rel.x(), rel.y()) - tilt_offset.x();
+  const double tilt_angle = std::atan2(-(rel.z() - tilt_offset.z()), horizontal);
+  if (pan_angle < pan.lower || pan_angle > pan.upper || tilt_angle < tilt.lower ||
+      tilt_angle > tilt.upper) {
+    o.failure = Failure::kManipulationPoseUnreachable;
+    o.motion = MotionStatus::kNoIkSolution;
+    o.detail =
+        fmt::format("look target needs pan {:.2f} / tilt {:.2f} rad, outside the head's range",
+                    pan_angle, tilt_angle);
+    return finish(o);
+  }
+  std::vector<Eigen::VectorXd> path{Eigen::Vector2d(d->qpos[pan.qpos], d->qpos[tilt.qpos]),
+                                    Eigen::Vector2d(pan_angle, tilt_angle)};
+  const auto trajectory = planner::Trajectory::from_path(
+      path, Eigen::Vector2d::Constant(config_.head_speed), Eigen::Vector2d::Constant(3.0));
+  planner::TrackingOptions tracking = config_.arm_tracking;
+  tracking.settle_angular = 0.02;
+  const auto result = controller_.follow({pan, tilt}, trajectory, tracking);
+  o.motion = result.status;
+  if (result.status != MotionStatus::kSuccess) {
+    o.failure = Failure::kControlFailed;
+    o.detail = result.detail;
+  }
+  return finish(o);
+}
+
+}  // namespace autoexp::scenario

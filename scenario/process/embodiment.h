@@ -1,0 +1,166 @@
+// The process modules of thesis Table 4.1 on a MuJoCo world: navigate, reach (free arm
+// motions), pre-grasp/grasp/enclose/lift/carry, pre-putdown/putdown/release/unhand/park,
+// move-torso, look, and the bookkeeping that keeps the planning scene (thesis 6.4) in step
+// with what the robot did. Every primitive returns an Outcome with the thesis's failure
+// class. The container primitives live in articulation.h.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/arm_planner.h"
+#include "planner/base_planner.h"
+#include "planner/controller.h"
+#include "planner/planning_scene.h"
+#include "scenario/process/in_hand_monitor.h"
+#include "scenario/process/outcome.h"
+
+namespace autoexp::scenario {
+
+/// Settings of the process modules (all lengths m, angles rad, times s of simulated time).
+struct ProcessConfig {
+  planner::ArmPlannerOptions arm_planning;    ///< seed is replaced per motion
+  planner::BasePlannerOptions base_planning;  ///< seed is replaced per motion
+  planner::IkOptions ik;
+  planner::LinearMotionOptions linear;
+  planner::TrackingOptions arm_tracking;
+  planner::TrackingOptions base_tracking;
+  planner::PlanningSceneConfig scene;
+  double pregrasp_distance = 0.10;     ///< TCP stand-off before the linear approach
+  int approach_attempts = 6;           ///< pre-grasp IK solutions tried for a free approach
+  double lift_height = 0.06;           ///< linear lift after enclosing
+  double putdown_clearance = 0.06;     ///< pre-putdown height above the put-down pose
+  double unhand_distance = 0.10;       ///< linear retreat after releasing
+  double carry_forward = 0.45;         ///< carry TCP: ahead of the base centre
+  double carry_sideways = 0.22;        ///< carry TCP: towards the arm's side
+  double carry_height = 0.0;           ///< carry TCP: above the shoulder
+  double navigation_tolerance = 0.03;  ///< final base position error
+  double navigation_yaw_tolerance = 0.05;
+  double slip_distance = 0.02;  ///< in-hand displacement that counts as lost
+  double slip_angle = 0.25;
+  double placement_tolerance = 0.02;  ///< put-down pose error that still counts as placed
+  double head_speed = 1.0;            ///< rad/s
+  double torso_speed = 0.05;          ///< m/s
+};
+
+/// The robot's embodiment in one simulation. Owns the planning scene (its own model copy),
+/// the planners and the controller; the world keeps the mjModel/mjData (it must outlive this).
+class Embodiment {
+ public:
+  /// `seed` makes every motion query of this embodiment reproducible (episode stream).
+  Embodiment(planner::Physics physics, const planner::RobotConfig& robot, std::uint64_t seed,
+             ProcessConfig config = {});
+
+  planner::Controller& controller() { return controller_; }
+  planner::PlanningScene& scene() { return scene_; }
+  const planner::RobotModel& robot() const { return controller_.robot(); }
+  const ProcessConfig& config() const { return config_; }
+  mjModel* model() { return controller_.model(); }
+  mjData* data() { return controller_.data(); }
+  /// Arm index by name ("left"/"right"); throws std::invalid_argument.
+  int arm(const std::string& name) const { return planner::arm_index(robot().config(), name); }
+  const std::string& arm_name(int arm) const;
+
+  /// Mirrors the world into the planning scene (keeps the registry).
+  void sync() { scene_.sync(data()); }
+
+  // --- Navigation (Table 4.1 navigate) ---
+  /// Moves the base to `goal` along a planned collision-free path; arms that hold nothing are
+  /// parked first. location-not-reached when no path exists, the goal is blocked, or the
+  /// base does not arrive; object-lost if a held object slips on the way.
+  Outcome navigate(const planner::BasePose& goal);
+  /// Raises or lowers the torso to `height` (m of lift).
+  Outcome move_torso(double height);
+
+  // --- Head (Table 4.1 look) ---
+  /// Points the head camera at a world point.
+  Outcome look_at(const Eigen::Vector3d& point);
+
+  // --- Arm motions (Table 4.1 reach) ---
+  /// Free (collision-avoiding) motion of the TCP to `tcp` (world).
+  /// `object` names what the motion is for in the outcome (default: the held object).
+  Outcome reach(int arm, const planner::Pose& tcp, const std::string& primitive = "reach",
+                const std::string& object = "");
+  /// Free motion to joint values.
+  Outcome reach_joints(int arm, const Eigen::VectorXd& q, const std::string& primitive);
+  /// Straight-line TCP motion; `check` = collision checks on the way (objects in
+  /// `ignore` never count).
+  Outcome move_linear(int arm, const planner::Pose& tcp, const std::string& primitive, bool check,
+                      const std::vector<std::string>& ignore = {}, const std::string& object = "");
+  /// Park pose of the arm (thesis "park").
+  Outcome park(int arm);
+  /// Carry pose: ahead of the base at shoulder height on the arm's side; a held object keeps
+  /// its current (upright) orientation, an empty hand points ahead.
+  Outcome carry(int arm);
+  /// The carry TCP pose for the arm at the current base pose (the held object's centre — its
+  /// body frame — is at the carry point).
+  planner::Pose carry_pose(int arm);
+
+  // --- Grasping (Figure 4.8a) ---
+  /// TCP pose that grasps `object` with the handle/grasp frame `object_to_grasp` (T_O^H in
+  /// the object's body frame; x = approach direction) offset by `tcp_to_grasp` (T_T^H).
+  planner::Pose grasp_tcp(const std::string& object, const planner::Pose& object_to_grasp,
+                          const planner::Pose& tcp_to_grasp = planner::Pose::Identity());
+  /// Opens the gripper and moves to the pre-grasp pose (pregrasp_distance before the grasp).
+  Outcome pregrasp(int arm, const std::string& object, const planner::Pose& object_to_grasp);
+  /// Linear approach into the grasp pose, the object ignored (force grasp).
+  Outcome grasp(int arm, const std::string& object, const planner::Pose& object_to_grasp);
+  /// Closes the gripper; the weld engages only if both fingers touch the object, then the
+  /// object is attached in the planning scene. manipulation-failed otherwise.
+  Outcome enclose(int arm, const std::string& object);
+  /// Linear lift of the held object by lift_height.
+  Outcome lift(int arm);
+  /// pregrasp → grasp → enclose → lift → carry; stops at the first failure.
+  Outcome pick(int arm, const std::string& object, const planner::Pose& object_to_grasp);
+
+  // --- Putting down (Figure 4.8b) ---
+  /// Moves the held object above `object_pose` (world pose of the object's body frame).
+  Outcome pre_putdown(int arm, const planner::Pose& object_pose);
+  /// Linear motion that puts the held object at `object_pose` (collisions ignored).
+  Outcome putdown(int arm, const planner::Pose& object_pose);
+  /// Opens the hand: weld off, fingers open, object detached in the planning scene.
+  Outcome release(int arm);
+  /// Linear retreat of the TCP by unhand_distance, the released object ignored.
+  Outcome unhand(int arm, const std::string& object);
+  /// pre-putdown → putdown → release → unhand → park, then checks the object's pose.
+  Outcome put_down(int arm, const planner::Pose& object_pose);
+
+  /// Every primitive's outcome so far, in the order they ended (composites such as pick
+  /// and put_down log their parts, then themselves).
+  const std::vector<Outcome>& log() const { return log_; }
+
+  /// The object an arm holds, or empty.
+  const std::string& held_object(int arm) const;
+  /// World pose of a body (ground truth of the simulation).
+  planner::Pose true_pose(const std::string& body);
+  /// Monitor of the held objects' in-hand poses during motions (all arms).
+  planner::Monitor transport_monitor();
+  /// Largest in-hand displacement (m) of the object `arm` holds since it was grasped.
+  double in_hand_displacement(int arm) const;
+
+ private:
+  struct Held {
+    std::string object;
+    int body = -1;
+    std::unique_ptr<InHandMonitor> monitor;
+  };
+  Outcome begin(const std::string& primitive, int arm, const std::string& object) const;
+  Outcome& finish(Outcome& outcome);
+  Outcome execute_arm(Outcome outcome, const planner::ArmPlanResult& plan);
+  std::uint64_t next_seed();
+
+  ProcessConfig config_;
+  planner::Controller controller_;
+  planner::PlanningScene scene_;
+  planner::ArmPlanner arm_planner_;
+  std::unique_ptr<planner::BasePlanner> base_planner_;
+  std::vector<Held> held_;
+  std::vector<Outcome> log_;
+  std::uint64_t seed_;
+  std::uint64_t queries_ = 0;
+};
+
+}  // namespace autoexp::scenario
