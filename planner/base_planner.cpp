@@ -134,6 +134,8 @@ BasePlanResult BasePlanner::plan(const BasePose& start, const BasePose& goal,
   s->setYaw(wrap_angle(start.yaw));
   g->setXY(goal.x, goal.y);
   g->setYaw(wrap_angle(goal.yaw));
+  space->enforceBounds(s.get());  // OMPL's SO(2) is [-pi, pi): yaw = pi becomes -pi
+  space->enforceBounds(g.get());
 
   std::vector<const ob::State*> states;
   og::PathGeometric* path = nullptr;

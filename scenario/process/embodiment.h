@@ -104,6 +104,12 @@ class Embodiment {
   /// the object's body frame; x = approach direction) offset by `tcp_to_grasp` (T_T^H).
   planner::Pose grasp_tcp(const std::string& object, const planner::Pose& object_to_grasp,
                           const planner::Pose& tcp_to_grasp = planner::Pose::Identity());
+  /// Free motion to a pre-pose `pre` chosen so that the straight line from it to `at` is free
+  /// (objects in `ignore` do not count): IK solutions are tried until one's linear approach
+  /// works (thesis 4.3.3), then the arm plans to it.
+  Outcome reach_for_approach(int arm, const planner::Pose& pre, const planner::Pose& at,
+                             const std::vector<std::string>& ignore, const std::string& primitive,
+                             const std::string& object);
   /// Opens the gripper and moves to the pre-grasp pose (pregrasp_distance before the grasp).
   Outcome pregrasp(int arm, const std::string& object, const planner::Pose& object_to_grasp);
   /// Linear approach into the grasp pose, the object ignored (force grasp).
@@ -136,6 +142,14 @@ class Embodiment {
   const std::string& held_object(int arm) const;
   /// World pose of a body (ground truth of the simulation).
   planner::Pose true_pose(const std::string& body);
+  /// The arm planner (IK, free and linear motions) on the planning scene.
+  planner::ArmPlanner& arm_planner() { return arm_planner_; }
+  /// A fresh seed for the next motion query (deterministic sequence per embodiment).
+  std::uint64_t next_seed();
+  /// Starts / ends (and logs) the outcome of a primitive built outside this class.
+  Outcome begin(const std::string& primitive, int arm, const std::string& object) const;
+  Outcome& finish(Outcome& outcome);
+
   /// Monitor of the held objects' in-hand poses during motions (all arms).
   planner::Monitor transport_monitor();
   /// Largest in-hand displacement (m) of the object `arm` holds since it was grasped.
@@ -147,10 +161,7 @@ class Embodiment {
     int body = -1;
     std::unique_ptr<InHandMonitor> monitor;
   };
-  Outcome begin(const std::string& primitive, int arm, const std::string& object) const;
-  Outcome& finish(Outcome& outcome);
   Outcome execute_arm(Outcome outcome, const planner::ArmPlanResult& plan);
-  std::uint64_t next_seed();
 
   ProcessConfig config_;
   planner::Controller controller_;

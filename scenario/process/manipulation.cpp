@@ -16,18 +16,11 @@ Pose Embodiment::grasp_tcp(const std::string& object, const Pose& object_to_gras
   return planner::tcp_pose_for_handle(world_object, object_to_grasp, tcp_to_grasp);
 }
 
-Outcome Embodiment::pregrasp(int arm, const std::string& object, const Pose& object_to_grasp) {
-  const planner::ArmConfig& ac = robot().config().arms.at(static_cast<std::size_t>(arm));
-  controller_.set_gripper(arm, ac.gripper.open);
-  controller_.wait_gripper(arm, 0.5);
-  const Pose offset = planner::make_pose(Eigen::Vector3d(config_.pregrasp_distance, 0.0, 0.0),
-                                         Eigen::Quaterniond::Identity());
-  const Pose pre = grasp_tcp(object, object_to_grasp, offset);
-  const Pose at = grasp_tcp(object, object_to_grasp);
-  Outcome o = begin("pre-grasp", arm, object);
+Outcome Embodiment::reach_for_approach(int arm, const Pose& pre, const Pose& at,
+                                       const std::vector<std::string>& ignore,
+                                       const std::string& primitive, const std::string& object) {
+  Outcome o = begin(primitive, arm, object);
   o.pose = pre;
-  // The pre-grasp configuration must leave a straight approach into the grasp (4.3.3): try
-  // IK solutions until one's linear approach (object ignored) is free, then plan to it.
   sync();
   const Eigen::VectorXd start = robot().arm_positions(data(), arm);
   std::string last;
@@ -40,11 +33,11 @@ Outcome Embodiment::pregrasp(int arm, const std::string& object, const Pose& obj
       last = solution.detail;
       continue;
     }
-    auto scope = scene_.without_objects({object});
+    auto scope = scene_.without_objects(ignore);
     const planner::ArmPlanResult approach =
         arm_planner_.plan_linear(arm, solution.q, at, config_.linear, config_.ik);
     if (approach.status != MotionStatus::kSuccess) {
-      last = "approach from the pre-grasp pose: " + approach.detail;
+      last = "approach from the pre-pose: " + approach.detail;
       last_status = approach.status;
       continue;
     }
@@ -56,6 +49,16 @@ Outcome Embodiment::pregrasp(int arm, const std::string& object, const Pose& obj
   o.failure = manipulation_failure(last_status);
   o.detail = last;
   return finish(o);
+}
+
+Outcome Embodiment::pregrasp(int arm, const std::string& object, const Pose& object_to_grasp) {
+  const planner::ArmConfig& ac = robot().config().arms.at(static_cast<std::size_t>(arm));
+  controller_.set_gripper(arm, ac.gripper.open);
+  controller_.wait_gripper(arm, 0.5);
+  const Pose offset = planner::make_pose(Eigen::Vector3d(config_.pregrasp_distance, 0.0, 0.0),
+                                         Eigen::Quaterniond::Identity());
+  return reach_for_approach(arm, grasp_tcp(object, object_to_grasp, offset),
+                            grasp_tcp(object, object_to_grasp), {object}, "pre-grasp", object);
 }
 
 Outcome Embodiment::grasp(int arm, const std::string& object, const Pose& object_to_grasp) {
@@ -160,13 +163,28 @@ Outcome Embodiment::release(int arm) {
 }
 
 Outcome Embodiment::unhand(int arm, const std::string& object) {
+  Outcome o = begin("unhand", arm, object);
   sync();
   const Pose tcp = planner::site_pose(data(), robot().arm(arm).tcp_site);
-  const Pose back = tcp * planner::make_pose(Eigen::Vector3d(-config_.unhand_distance, 0.0, 0.0),
-                                             Eigen::Quaterniond::Identity());
+  // Straight back along the approach axis; if the arm is folded too far for that, half of
+  // it, then straight up (the first of these that is free and reachable is executed).
+  const double d = config_.unhand_distance;
+  std::vector<Pose> targets{
+      tcp * planner::make_pose(Eigen::Vector3d(-d, 0, 0), Eigen::Quaterniond::Identity()),
+      tcp * planner::make_pose(Eigen::Vector3d(-d / 2, 0, 0), Eigen::Quaterniond::Identity())};
+  targets.push_back(tcp);
+  targets.back().translation().z() += d / 2;
   std::vector<std::string> ignore;
   if (!object.empty()) ignore.push_back(object);
-  return move_linear(arm, back, "unhand", true, ignore, object);
+  auto scope = scene_.without_objects(ignore);
+  const Eigen::VectorXd start = robot().arm_positions(data(), arm);
+  planner::ArmPlanResult plan;
+  for (const Pose& target : targets) {
+    o.pose = target;
+    plan = arm_planner_.plan_linear(arm, start, target, config_.linear, config_.ik);
+    if (plan.status == MotionStatus::kSuccess) break;
+  }
+  return execute_arm(o, plan);
 }
 
 Outcome Embodiment::put_down(int arm, const Pose& object_pose) {
