@@ -258,8 +258,23 @@ Outcome Embodiment::look_at(const Eigen::Vector3d& point) {
   const int tilt_body = m->jnt_bodyid[tilt.joint];
   const Eigen::Vector3d tilt_offset(m->body_pos[3 * tilt_body], m->body_pos[3 * tilt_body + 1],
                                     m->body_pos[3 * tilt_body + 2]);
-  const double horizontal = std::hypot(rel.x(), rel.y()) - tilt_offset.x();
-  const double tilt_angle = std::atan2(-(rel.z() - tilt_offset.z()), horizontal);
+  // In the tilted plane: target relative to the tilt axis, camera offset from that axis.
+  const double dx = std::hypot(rel.x(), rel.y()) - tilt_offset.x();
+  const double dz = rel.z() - tilt_offset.z();
+  double cx = 0.0;
+  double cz = 0.0;
+  const int cam = robot().head_camera();
+  if (cam >= 0 && m->cam_bodyid[cam] == tilt_body) {
+    cx = m->cam_pos[3 * cam];
+    cz = m->cam_pos[3 * cam + 2];
+  }
+  // Fixed-point iteration: the optical axis (+x of the tilt link) through the target.
+  double tilt_angle = std::atan2(-dz, dx);
+  for (int i = 0; i < 20; ++i) {
+    const double ex = std::cos(tilt_angle) * cx + std::sin(tilt_angle) * cz;
+    const double ez = -std::sin(tilt_angle) * cx + std::cos(tilt_angle) * cz;
+    tilt_angle = std::atan2(-(dz - ez), dx - ex);
+  }
   if (pan_angle < pan.lower || pan_angle > pan.upper || tilt_angle < tilt.lower ||
       tilt_angle > tilt.upper) {
     o.failure = Failure::kManipulationPoseUnreachable;

@@ -1,0 +1,93 @@
+// Container articulation in the world's kitchen: the island drawer opens to degree 1.0 (the
+// base has to back off) and closes; the fridge door opens (the robot evades it) and closes.
+#include "scenario/process/articulation.h"
+
+#include <catch2/catch.hpp>
+
+#include "kitchen_fixture.h"
+
+using namespace autoexp::scenario;
+using autoexp::planner::Pose;
+
+namespace {
+// TCP grasp frame from its axes in the handle frame (x = approach direction).
+Pose axes(const Eigen::Vector3d& x, const Eigen::Vector3d& y, const Eigen::Vector3d& z) {
+  Pose p = Pose::Identity();
+  p.linear().col(0) = x;
+  p.linear().col(1) = y;
+  p.linear().col(2) = z;
+  return p;
+}
+double degree_of(testing::Kitchen& k, const ContainerJoint& c) {
+  const int j = mj_name2id(k.model.get(), mjOBJ_JOINT, c.joint.c_str());
+  return opening_degree(c, k.data->qpos[k.model->jnt_qposadr[j]]);
+}
+}  // namespace
+
+TEST_CASE("the opening trajectory follows the joint", "[articulation]") {
+  testing::Kitchen k;
+  const ContainerJoint drawer = articulation_from_model(
+      k.model.get(), k.data.get(), "island_drawer_right_joint", "island_drawer_right_handle_site",
+      axes({0, -1, 0}, {0, 0, 1}, {-1, 0, 0}));
+  CHECK(drawer.type == ContainerJoint::Type::kPrismatic);
+  CHECK(drawer.upper == Approx(0.45));
+  // Degree 1 pulls the handle 0.45 m along +y.
+  const Eigen::Vector3d closed = handle_pose(drawer, joint_value(drawer, 0.0)).translation();
+  const Eigen::Vector3d open = handle_pose(drawer, joint_value(drawer, 1.0)).translation();
+  CHECK((open - closed).isApprox(Eigen::Vector3d(0, 0.45, 0), 1e-9));
+  const ContainerJoint door =
+      articulation_from_model(k.model.get(), k.data.get(), "fridge_door_joint",
+                              "fridge_door_handle_site", Pose::Identity());
+  CHECK(door.type == ContainerJoint::Type::kRevolute);
+  // The handle keeps its distance from the hinge and turns with the door.
+  const Pose h0 = handle_pose(door, 0.0);
+  const Pose h1 = handle_pose(door, 1.0);
+  const Eigen::Vector3d hinge = door.axis_frame.translation();
+  CHECK((h0.translation() - hinge).head<2>().norm() ==
+        Approx((h1.translation() - hinge).head<2>().norm()));
+  CHECK(std::abs(autoexp::planner::wrap_angle(autoexp::planner::yaw_of(h1) -
+                                              autoexp::planner::yaw_of(h0))) == Approx(1.0));
+}
+
+TEST_CASE("a drawer opens to degree 1.0 and closes again", "[articulation][drawer]") {
+  testing::Kitchen k(3);
+  const ContainerJoint drawer = articulation_from_model(
+      k.model.get(), k.data.get(), "island_drawer_right_joint", "island_drawer_right_handle_site",
+      axes({0, -1, 0}, {0, 0, 1}, {-1, 0, 0}), "island_drawer_right");
+  Embodiment& body = *k.body;
+  REQUIRE(body.navigate({-0.5, 0.35, -M_PI / 2}).ok());
+  REQUIRE(body.move_torso(0.1).ok());
+  const autoexp::planner::BasePose before = body.robot().base_pose(k.data.get());
+  const Outcome opened = open_container(body, body.arm("left"), drawer, 1.0);
+  INFO(to_json(opened).dump());
+  REQUIRE(opened.ok());
+  CHECK(degree_of(k, drawer) == Approx(1.0).margin(0.05));
+  // The drawer opens further than the arm reaches: the base backed off (thesis Figure 4.9a).
+  const autoexp::planner::BasePose after = body.robot().base_pose(k.data.get());
+  CHECK(after.y - before.y > 0.1);
+  const Outcome closed = close_container(body, body.arm("left"), drawer);
+  INFO(to_json(closed).dump());
+  REQUIRE(closed.ok());
+  CHECK(degree_of(k, drawer) == Approx(0.0).margin(0.05));
+  CHECK(body.held_object(body.arm("left")).empty());
+}
+
+TEST_CASE("the fridge door opens while the robot evades it, and closes", "[articulation][door]") {
+  testing::Kitchen k(5);
+  const ContainerJoint door = articulation_from_model(
+      k.model.get(), k.data.get(), "fridge_door_joint", "fridge_door_handle_site",
+      axes({-1, 0, 0}, {0, -1, 0}, {0, 0, 1}), "fridge");
+  Embodiment& body = *k.body;
+  REQUIRE(body.navigate({-1.6, 1.0, M_PI}).ok());
+  REQUIRE(body.move_torso(0.2).ok());
+  // 0.7 of the door's 2 rad: wide open for the shelves; the island keeps the robot from
+  // orbiting further round the hinge in this kitchen.
+  const Outcome opened = open_container(body, body.arm("left"), door, 0.7);
+  INFO(to_json(opened).dump());
+  REQUIRE(opened.ok());
+  CHECK(degree_of(k, door) == Approx(0.7).margin(0.05));
+  const Outcome closed = close_container(body, body.arm("left"), door);
+  INFO(to_json(closed).dump());
+  REQUIRE(closed.ok());
+  CHECK(degree_of(k, door) == Approx(0.0).margin(0.05));
+}

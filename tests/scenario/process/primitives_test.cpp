@@ -1,0 +1,98 @@
+// Process modules in the world's kitchen: navigation around the island and its failure
+// class, look, the failure classes of reach and enclose, in-hand monitoring, JSON outcomes.
+#include <catch2/catch.hpp>
+
+#include "kitchen_fixture.h"
+#include "scenario/process/grasp_fixation.h"
+
+using namespace autoexp::scenario;
+using autoexp::planner::BasePose;
+using autoexp::planner::Pose;
+
+TEST_CASE("navigation reaches a goal behind the island; blocked goals fail", "[navigate]") {
+  testing::Kitchen k;
+  Embodiment& body = *k.body;
+  // From the free floor at the origin to the pantry side of the island (concave floor).
+  const Outcome there = body.navigate({-1.0, -1.85, 0.0});
+  INFO(to_json(there).dump());
+  REQUIRE(there.ok());
+  const BasePose at = body.robot().base_pose(k.data.get());
+  CHECK(std::hypot(at.x + 1.0, at.y + 1.85) < 0.03);
+  // A goal inside the island: location-not-reached, naming what blocks it.
+  const Outcome blocked = body.navigate({-0.7, -0.8, 0.0});
+  CHECK(blocked.failure == Failure::kLocationNotReached);
+  CHECK(blocked.motion == autoexp::planner::MotionStatus::kPlanningFailed);
+  CHECK_THAT(blocked.detail, Catch::Contains("goal blocked") && Catch::Contains("island"));
+  const BasePose still = body.robot().base_pose(k.data.get());
+  CHECK(std::hypot(still.x - at.x, still.y - at.y) < 0.01);  // nothing moved
+}
+
+TEST_CASE("look points the head camera at a point", "[look]") {
+  testing::Kitchen k;
+  Embodiment& body = *k.body;
+  const Eigen::Vector3d target(1.5, -1.0, 0.75);
+  REQUIRE(body.look_at(target).ok());
+  const int cam = body.robot().head_camera();
+  const Eigen::Vector3d eye(k.data->cam_xpos[3 * cam], k.data->cam_xpos[3 * cam + 1],
+                            k.data->cam_xpos[3 * cam + 2]);
+  // MuJoCo cameras look along -z of their frame.
+  const Eigen::Vector3d view(-k.data->cam_xmat[9 * cam + 2], -k.data->cam_xmat[9 * cam + 5],
+                             -k.data->cam_xmat[9 * cam + 8]);
+  CHECK(std::acos(view.dot((target - eye).normalized())) < 0.06);
+  const Outcome behind = body.look_at(Eigen::Vector3d(0.0, 0.0, 5.0));  // straight up
+  CHECK(behind.failure == Failure::kManipulationPoseUnreachable);
+}
+
+TEST_CASE("unreachable reaches and empty grasps carry their failure classes", "[reach][enclose]") {
+  testing::Kitchen k;
+  Embodiment& body = *k.body;
+  const int left = body.arm("left");
+  const Outcome far = body.reach(left, autoexp::planner::make_pose_rpy({2.5, 0.0, 1.0}, 0, 0, 0));
+  CHECK(far.failure == Failure::kManipulationPoseUnreachable);
+  CHECK(far.motion == autoexp::planner::MotionStatus::kNoIkSolution);
+  CHECK(far.arm == "left");
+  REQUIRE(far.pose.has_value());
+  // Closing on nothing: no weld, manipulation-failed.
+  const Outcome nothing = body.enclose(left, "cup_0");
+  CHECK(nothing.failure == Failure::kManipulationFailed);
+  CHECK_THAT(nothing.detail, Catch::Contains("0 of 2 fingers"));
+  CHECK_FALSE(welded(k.model.get(), body.robot().arm(left),
+                     mj_name2id(k.model.get(), mjOBJ_BODY, "cup_0")));
+  CHECK(body.held_object(left).empty());
+  // The JSON form names class, motion result, arm and object.
+  const auto json = to_json(nothing);
+  CHECK(json["failure"] == "manipulation-failed");
+  CHECK(json["primitive"] == "enclose");
+  CHECK(json["object"] == "cup_0");
+  CHECK(json["motion"] == "success");
+}
+
+TEST_CASE("a held cup that slips during transport is reported as object-lost", "[monitor]") {
+  testing::Kitchen k;
+  Embodiment& body = *k.body;
+  const int left = body.arm("left");
+  // Put the cup between the open fingers and enclose it.
+  body.controller().set_gripper(left, 0.04);
+  body.controller().wait_gripper(left);
+  body.sync();
+  const Pose tcp = autoexp::planner::site_pose(k.data.get(), body.robot().arm(left).tcp_site);
+  Pose cup = tcp;
+  cup.linear() =
+      Eigen::AngleAxisd(autoexp::planner::yaw_of(tcp), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  cup.translation().z() -= 0.045;  // body frame at the cup's bottom
+  k.place("cup_0", cup);
+  const Outcome grasped = body.enclose(left, "cup_0");
+  INFO(to_json(grasped).dump());
+  REQUIRE(grasped.ok());
+  CHECK(body.held_object(left) == "cup_0");
+  // It stays put while driving a bit...
+  REQUIRE(body.navigate({0.3, 0.2, 0.3}).ok());
+  CHECK(body.in_hand_displacement(left) < 0.002);
+  // ...until the grasp gives way (weld off, fingers open): the next drive reports the loss.
+  release_weld(k.model.get(), body.robot().arm(left));
+  body.controller().set_gripper(left, 0.04);
+  const Outcome lost = body.navigate({0.0, 0.0, 0.0});
+  INFO(to_json(lost).dump());
+  CHECK(lost.failure == Failure::kObjectLost);
+  CHECK_THAT(lost.detail, Catch::Contains("cup_0"));
+}
