@@ -101,7 +101,7 @@ J48 J48::train(const Dataset& data, const J48Options& options) {
   }
   auto root = std::make_shared<C45Node>();
   if (!options.reduced_error_pruning) {
-    grow_tree(context, *root, make_sorted_set(context, rows));
+    grow_tree(context, *root, make_sorted_set(context, rows), options.threads);
     collapse_tree(*root);
     if (!options.unpruned) {
       internal::InstanceSet all;

@@ -30,6 +30,8 @@ struct J48Options {
   bool laplace = false;                ///< -A: Laplace-smoothed leaf probabilities
   bool no_cleanup = false;             ///< -L: accepted for compatibility; no effect here
   int seed = 1;                        ///< -Q: seed for the -R fold split
+  /// Threads for growing the tree (not a Weka option; the tree is the same for any value).
+  int threads = 1;
 
   /// Parses Weka's J48 option list, with Weka's checks and messages (throws
   /// std::invalid_argument, e.g. "Unpruned tree and reduced error pruning can't be selected

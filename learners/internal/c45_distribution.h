@@ -16,11 +16,11 @@ inline bool gr_or_eq(double a, double b) { return b - a < kSmall || a >= b; }
 inline bool sm(double a, double b) { return b - a > kSmall; }
 inline bool sm_or_eq(double a, double b) { return a - b < kSmall || a <= b; }
 
+/// ln 2 as Java's Math.log(2) returns it (the correctly rounded double).
+inline constexpr double kLn2 = 0.69314718055994530942;
+
 /// x·log2(x), 0 below 1e-6 (Weka's EntropyBasedSplitCrit.logFunc).
-inline double log_func(double x) {
-  static const double kLog2 = std::log(2.0);
-  return x < 1e-6 ? 0.0 : x * std::log(x) / kLog2;
-}
+inline double log_func(double x) { return x < 1e-6 ? 0.0 : x * std::log(x) / kLn2; }
 
 /// Weighted class counts per bag.
 class Distribution {

@@ -9,6 +9,7 @@
 
 #include "learners/dataset.h"
 #include "learners/internal/c45_distribution.h"
+#include "learners/internal/radix_sort.h"
 
 namespace autoexp::learners::internal {
 
@@ -57,19 +58,36 @@ struct C45Context {
   /// Per numeric attribute: its distinct known values over the full input, ascending.
   std::vector<std::vector<double>> distinct_values;
 
-  /// Builds the context for `data` (all rows, also those with a missing class).
+  /// Builds the context for `data` (all rows, also those with a missing class);
+  /// distinct_values is filled by make_sorted_set.
   C45Context(const Dataset& data, int min_objects, bool binary_splits);
 };
 
-/// A node's instances plus, per numeric attribute, the positions (into `instances`) of those
-/// with a known value in ascending value order.
-struct SortedSet {
-  InstanceSet instances;
-  std::vector<std::vector<std::uint32_t>> sorted;
+/// One instance with a known value in a per-attribute ascending list; it carries what the
+/// threshold scan needs so the scan reads memory sequentially.
+struct SortedEntry {
+  double value;
+  double weight;
+  std::uint32_t position;  ///< index into the node's InstanceSet
+  std::int32_t klass;
 };
 
-/// Builds the root SortedSet of the given rows with weight 1·row weight.
-SortedSet make_sorted_set(const C45Context& context, const std::vector<std::uint32_t>& rows);
+/// A node's instances as the tree builder keeps them: rows and weights, the class and the
+/// nominal labels of each instance by position, and per numeric attribute the instances with
+/// a known value in ascending value order (ties in row order). Everything the split search
+/// reads is laid out sequentially.
+struct SortedSet {
+  InstanceSet instances;
+  std::vector<std::int32_t> klass;
+  /// Per nominal attribute: label index per position, -1 = missing (empty otherwise).
+  std::vector<std::vector<std::int32_t>> codes;
+  /// Per numeric attribute (empty otherwise).
+  std::vector<std::vector<SortedEntry, DefaultInitAllocator<SortedEntry>>> sorted;
+};
+
+/// Builds the root SortedSet of the given rows (weights = row weights), and fills
+/// `context.distinct_values` from it.
+SortedSet make_sorted_set(C45Context& context, const std::vector<std::uint32_t>& rows);
 
 /// Chooses the split for a node (a leaf model if no split helps), Weka's selectModel.
 SplitModel select_split(const C45Context& context, const SortedSet& set);

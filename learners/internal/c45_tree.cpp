@@ -3,7 +3,9 @@
 
 #include <cfloat>
 #include <cmath>
+#include <memory>
 
+#include "learners/internal/task_pool.h"
 #include "learners/internal/weka_text.h"
 
 namespace autoexp::learners::internal {
@@ -41,7 +43,12 @@ void make_leaf(C45Node& node) {
 
 }  // namespace
 
-void grow_tree(const C45Context& ctx, C45Node& node, SortedSet set) {
+namespace {
+
+// Nodes with at least this many instances grow their children as separate tasks.
+constexpr std::size_t kParallelTaskSize = 4000;
+
+void grow_node(const C45Context& ctx, C45Node& node, SortedSet set, TaskPool& pool) {
   node.is_leaf = false;
   node.is_empty = false;
   node.children.clear();
@@ -49,15 +56,31 @@ void grow_tree(const C45Context& ctx, C45Node& node, SortedSet set) {
   if (node.model.num_subsets > 1) {
     std::vector<SortedSet> parts = split_sorted(ctx, node.model, set);
     set = SortedSet{};
-    node.children.resize(parts.size());
+    node.children.resize(parts.size());  // never resized again: tasks hold references
     for (std::size_t i = 0; i < parts.size(); ++i) {
-      grow_tree(ctx, node.children[i], std::move(parts[i]));
+      if (pool.parallel() && parts[i].instances.size() >= kParallelTaskSize) {
+        auto part = std::make_shared<SortedSet>(std::move(parts[i]));
+        C45Node* child = &node.children[i];
+        pool.submit(
+            [&ctx, child, part](TaskPool& p) { grow_node(ctx, *child, std::move(*part), p); });
+      } else {
+        grow_node(ctx, node.children[i], std::move(parts[i]), pool);
+      }
       parts[i] = SortedSet{};
     }
   } else {
     node.is_leaf = true;
     node.is_empty = eq(set.instances.sum_of_weights(), 0);
   }
+}
+
+}  // namespace
+
+void grow_tree(const C45Context& ctx, C45Node& node, SortedSet set, int threads) {
+  TaskPool pool(threads);
+  auto root = std::make_shared<SortedSet>(std::move(set));
+  pool.submit([&ctx, &node, root](TaskPool& p) { grow_node(ctx, node, std::move(*root), p); });
+  pool.run();
 }
 
 void grow_tree_with_test(const C45Context& ctx, C45Node& node, SortedSet train,

@@ -25,8 +25,9 @@ struct C45Node {
   int num_nodes() const;
 };
 
-/// Grows a tree on `set` (depth first, children in subset order).
-void grow_tree(const C45Context& context, C45Node& node, SortedSet set);
+/// Grows a tree on `set`; subtrees of large nodes are grown on up to `threads` threads (the
+/// tree does not depend on the number of threads).
+void grow_tree(const C45Context& context, C45Node& node, SortedSet set, int threads = 1);
 
 /// Grows a tree on `train`, routing `test` along (for reduced-error pruning).
 void grow_tree_with_test(const C45Context& context, C45Node& node, SortedSet train,

@@ -19,8 +19,6 @@ int RepNode::num_nodes() const {
 
 namespace {
 
-const double kLn2 = std::log(2.0);
-
 double ln_func(double x) { return x <= 0 ? 0 : x * std::log(x); }
 
 double sum(const std::vector<double>& v) {
