@@ -2,6 +2,7 @@
 #include "learners/dataset.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <set>
 #include <stdexcept>
 
@@ -137,6 +138,7 @@ namespace {
 // What the rows say about one attribute: whether every value is a number, and the labels.
 struct Observed {
   bool any_label = false;
+  std::size_t first_number = SIZE_MAX, first_label = SIZE_MAX;
   std::set<std::string> labels;
 };
 
@@ -151,14 +153,24 @@ Dataset dataset_from_named_rows(const std::vector<NamedRow>& rows,
   std::map<std::string, Observed> observed;
   std::set<std::string> declared_names;
   for (const auto& a : options.declared) declared_names.insert(a.name);
-  for (const auto& row : rows) {
-    for (const auto& [name, cell] : row) {
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    for (const auto& [name, cell] : rows[r]) {
       if (declared_names.count(name)) continue;
       Observed& o = observed[name];
       if (const auto* label = std::get_if<std::string>(&cell)) {
         o.any_label = true;
+        o.first_label = std::min(o.first_label, r);
         o.labels.insert(*label);
+      } else if (std::holds_alternative<double>(cell)) {
+        o.first_number = std::min(o.first_number, r);
       }
+    }
+  }
+  for (const auto& [name, o] : observed) {
+    if (o.first_label != SIZE_MAX && o.first_number != SIZE_MAX) {
+      throw std::invalid_argument(
+          fmt::format("named rows: attribute '{}' has numbers (row {}) and labels (row {})", name,
+                      o.first_number, o.first_label));
     }
   }
   if (!declared_names.count(options.class_attribute) && !observed.count(options.class_attribute)) {
