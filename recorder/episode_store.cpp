@@ -77,52 +77,65 @@ std::int64_t store_episode(sqlite3* db, const EpisodeData& data) {
     }
   }
   {
-    Statement stmt(db,
-                   "INSERT INTO em_contexts (episode_id, id, parent_id, sibling_index, task_type, "
-                   "owl_class, start_sim, end_sim, start_wall, end_wall, success, failure_class, "
-                   "individual) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    internal::RowBatch batch(db,
+                             "INSERT INTO em_contexts (episode_id, id, parent_id, sibling_index, "
+                             "task_type, owl_class, start_sim, end_sim, start_wall, end_wall, "
+                             "success, failure_class, individual) VALUES ",
+                             13, data.contexts.size());
     for (const auto& c : data.contexts) {
-      stmt.bind(1, episode_id)
-          .bind(2, c.id)
-          .bind(3, c.parent_id)
-          .bind(4, c.sibling_index)
-          .bind_static(5, c.task_type)
-          .bind_static(6, c.owl_class)
-          .bind(7, c.start_sim)
-          .bind(8, c.end_sim)
-          .bind(9, c.start_wall)
-          .bind(10, c.end_wall);
+      Statement& stmt = batch.statement();
+      const int o = batch.offset();
+      stmt.bind(o + 1, episode_id)
+          .bind(o + 2, c.id)
+          .bind(o + 3, c.parent_id)
+          .bind(o + 4, c.sibling_index)
+          .bind_static(o + 5, c.task_type)
+          .bind_static(o + 6, c.owl_class)
+          .bind(o + 7, c.start_sim)
+          .bind(o + 8, c.end_sim)
+          .bind(o + 9, c.start_wall)
+          .bind(o + 10, c.end_wall);
       if (c.success) {
-        stmt.bind(11, *c.success ? 1 : 0);
+        stmt.bind(o + 11, *c.success ? 1 : 0);
       } else {
-        stmt.bind_null(11);
+        stmt.bind_null(o + 11);
       }
-      stmt.bind_static(12, c.failure_class).bind_static(13, c.individual);
-      stmt.run();
+      stmt.bind_static(o + 12, c.failure_class).bind_static(o + 13, c.individual);
+      batch.next();
     }
   }
   {
-    Statement stmt(db,
-                   "INSERT INTO em_parameters (episode_id, context_id, seq, kind, name, "
-                   "value_type, value, latest_context, time_sim, time_wall) "
-                   "VALUES (?,?,?,?,?,?,?,?,?,?)");
     // In key order (context, seq): appending to the B-tree is cheaper than inserting.
     std::vector<const ParameterRecord*> ordered;
     ordered.reserve(data.parameters.size());
     for (const auto& p : data.parameters) ordered.push_back(&p);
     std::stable_sort(ordered.begin(), ordered.end(),
                      [](const auto* a, const auto* b) { return a->context_id < b->context_id; });
+    // Pose values are bound as text that must live until their statement runs.
+    std::vector<std::string> pose_texts;
+    pose_texts.reserve(data.parameters.size());
+    internal::RowBatch batch(db,
+                             "INSERT INTO em_parameters (episode_id, context_id, seq, kind, name, "
+                             "value_type, value, latest_context, time_sim, time_wall) VALUES ",
+                             10, ordered.size());
     for (const auto* pp : ordered) {
       const ParameterRecord& p = *pp;
-      stmt.bind(1, episode_id)
-          .bind(2, p.context_id)
-          .bind(3, p.seq)
-          .bind(4, to_string(p.kind))
-          .bind_static(5, p.name)
-          .bind(6, value_type_name(p.value));
-      bind_value(stmt, 7, p.value);
-      stmt.bind(8, p.latest_context).bind(9, p.time_sim).bind(10, p.time_wall);
-      stmt.run();
+      Statement& stmt = batch.statement();
+      const int o = batch.offset();
+      stmt.bind(o + 1, episode_id)
+          .bind(o + 2, p.context_id)
+          .bind(o + 3, p.seq)
+          .bind_static(o + 4, to_string(p.kind))
+          .bind_static(o + 5, p.name)
+          .bind_static(o + 6, value_type_name(p.value));
+      if (const auto* pose = std::get_if<Pose>(&p.value)) {
+        pose_texts.push_back(pose_to_json(*pose));
+        stmt.bind_static(o + 7, pose_texts.back());
+      } else {
+        bind_value(stmt, o + 7, p.value);
+      }
+      stmt.bind(o + 8, p.latest_context).bind(o + 9, p.time_sim).bind(o + 10, p.time_wall);
+      batch.next();
     }
   }
   {
@@ -235,28 +248,31 @@ std::int64_t store_episode(sqlite3* db, const EpisodeData& data) {
     }
   }
   {
-    Statement stmt(db,
-                   "INSERT INTO em_transforms (episode_id, seq, frame_id, child_frame_id, "
-                   "time_sim, time_wall, x, y, z, qx, qy, qz, qw) "
-                   "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    internal::RowBatch batch(db,
+                             "INSERT INTO em_transforms (episode_id, seq, frame_id, "
+                             "child_frame_id, time_sim, time_wall, x, y, z, qx, qy, qz, qw) "
+                             "VALUES ",
+                             13, data.transforms.size());
     for (const auto& t : data.transforms) {
-      stmt.bind(1, episode_id)
-          .bind(2, t.seq)
-          .bind_static(3, t.pose.frame)
-          .bind_static(4, t.child_frame_id)
-          .bind(5, t.time_sim)
-          .bind(6, t.time_wall)
-          .bind(7, t.pose.x)
-          .bind(8, t.pose.y)
-          .bind(9, t.pose.z)
-          .bind(10, t.pose.qx)
-          .bind(11, t.pose.qy)
-          .bind(12, t.pose.qz)
-          .bind(13, t.pose.qw);
-      stmt.run();
+      Statement& stmt = batch.statement();
+      const int o = batch.offset();
+      stmt.bind(o + 1, episode_id)
+          .bind(o + 2, t.seq)
+          .bind_static(o + 3, t.pose.frame)
+          .bind_static(o + 4, t.child_frame_id)
+          .bind(o + 5, t.time_sim)
+          .bind(o + 6, t.time_wall)
+          .bind(o + 7, t.pose.x)
+          .bind(o + 8, t.pose.y)
+          .bind(o + 9, t.pose.z)
+          .bind(o + 10, t.pose.qx)
+          .bind(o + 11, t.pose.qy)
+          .bind(o + 12, t.pose.qz)
+          .bind(o + 13, t.pose.qw);
+      batch.next();
     }
   }
-  internal::store_summary(db, episode_id, data);
+  internal::store_summary(db, episode_id, internal::summarize(data));
   savepoint.release();
   return episode_id;
 }

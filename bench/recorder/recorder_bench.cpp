@@ -262,6 +262,7 @@ void bench_archive(const std::filesystem::path& dir, int episodes) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // figures appear as they are measured
   long events = 1000000;
   int episodes = 10000;
   std::filesystem::path dir = std::filesystem::temp_directory_path() / "autoexp-recorder-bench";

@@ -130,7 +130,7 @@ bool Statement::step() {
 
 void Statement::run() {
   step();
-  reset();
+  sqlite3_reset(stmt_.get());
 }
 
 void Statement::reset() {
@@ -162,6 +162,45 @@ bool Statement::column_is_null(int column) const {
 }
 
 int Statement::column_type(int column) const { return sqlite3_column_type(stmt_.get(), column); }
+
+namespace {
+
+std::string values_clause(std::string_view head, int columns, int rows) {
+  std::string row = "(";
+  for (int c = 0; c < columns; ++c) row += c == 0 ? "?" : ",?";
+  row += ")";
+  std::string sql(head);
+  for (int r = 0; r < rows; ++r) {
+    if (r > 0) sql += ',';
+    sql += row;
+  }
+  return sql;
+}
+
+}  // namespace
+
+RowBatch::RowBatch(sqlite3* db, std::string_view insert_head, int columns, std::size_t total_rows,
+                   int rows_per_statement)
+    : columns_(columns),
+      rows_per_statement_(rows_per_statement),
+      multi_rows_(total_rows / static_cast<std::size_t>(rows_per_statement) *
+                  static_cast<std::size_t>(rows_per_statement)),
+      single_(db, values_clause(insert_head, columns, 1)) {
+  if (multi_rows_ > 0) multi_.emplace(db, values_clause(insert_head, columns, rows_per_statement));
+}
+
+void RowBatch::next() {
+  if (in_multi()) {
+    ++done_;
+    if (++position_ == rows_per_statement_) {
+      multi_->run();
+      position_ = 0;
+    }
+  } else {
+    single_.run();
+    ++done_;
+  }
+}
 
 Savepoint::Savepoint(sqlite3* db, std::string name) : db_(db), name_(std::move(name)) {
   exec(db_, "SAVEPOINT " + name_);

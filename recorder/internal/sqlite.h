@@ -61,7 +61,8 @@ class Statement {
 
   /// Advances; true while a row is available, false when done. Throws on error.
   bool step();
-  /// Steps a statement that returns no row, then resets it for the next use.
+  /// Steps a statement that returns no row, then resets it for the next use (bindings
+  /// stay: rebind every parameter before the next run).
   void run();
   /// Resets and clears bindings.
   void reset();
@@ -82,6 +83,29 @@ class Statement {
   };
   sqlite3* db_;
   std::unique_ptr<sqlite3_stmt, Finalizer> stmt_;
+};
+
+/// Inserts `total_rows` rows through multi-row INSERT statements, `rows_per_statement`
+/// rows at a time, and a one-row statement for the remainder (SQLite does less work per
+/// row that way). For each row: bind its columns at offset() + 1 ... offset() + columns
+/// on statement(), then call next().
+class RowBatch {
+ public:
+  /// `insert_head` is "INSERT INTO table (columns...) VALUES ".
+  RowBatch(sqlite3* db, std::string_view insert_head, int columns, std::size_t total_rows,
+           int rows_per_statement = 16);
+  Statement& statement() { return in_multi() ? *multi_ : single_; }
+  int offset() const { return in_multi() ? position_ * columns_ : 0; }
+  /// The current row is bound; runs the statement when it is full.
+  void next();
+
+ private:
+  bool in_multi() const { return multi_ && done_ < multi_rows_; }
+  int columns_, rows_per_statement_;
+  std::size_t multi_rows_, done_ = 0;
+  int position_ = 0;
+  std::optional<Statement> multi_;
+  Statement single_;
 };
 
 /// A SAVEPOINT that rolls back unless release() is called; nests inside any transaction.

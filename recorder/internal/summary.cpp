@@ -66,15 +66,10 @@ void decode_failure_counts(std::string_view bytes, std::map<std::string, std::in
   }
 }
 
-void store_summary(sqlite3* db, std::int64_t episode_id, const EpisodeData& data) {
-  struct Row {
-    std::int64_t occurrences = 0;
-    std::vector<double> durations;
-    std::map<std::string, std::int64_t> failures;
-  };
-  std::map<std::string, Row> rows;
+Summary summarize(const EpisodeData& data) {
+  Summary rows;
   for (const auto& c : data.contexts) {
-    Row& row = rows[c.task_type];
+    TaskSummary& row = rows[c.task_type];
     ++row.occurrences;
     if (c.end_sim) row.durations.push_back(*c.end_sim - c.start_sim);
   }
@@ -82,10 +77,14 @@ void store_summary(sqlite3* db, std::int64_t episode_id, const EpisodeData& data
     const auto& type = data.contexts[static_cast<std::size_t>(f.context_id - 1)].task_type;
     ++rows[type].failures[f.failure_class];
   }
+  return rows;
+}
+
+void store_summary(sqlite3* db, std::int64_t episode_id, const Summary& summary) {
   Statement insert(db,
                    "INSERT INTO em_task_summary (episode_id, task_type, occurrences, durations, "
                    "failures) VALUES (?,?,?,?,?)");
-  for (const auto& [type, row] : rows) {
+  for (const auto& [type, row] : summary) {
     const std::string durations = encode_doubles(row.durations);
     const std::string failures = encode_failure_counts(row.failures);
     insert.bind(1, episode_id).bind_static(2, type).bind(3, row.occurrences);

@@ -23,8 +23,20 @@ void decode_doubles(std::string_view bytes, std::vector<double>& out);
 std::string encode_failure_counts(const std::map<std::string, std::int64_t>& counts);
 void decode_failure_counts(std::string_view bytes, std::map<std::string, std::int64_t>& out);
 
-/// Writes the em_task_summary rows of memory `episode_id` (whose rows are `data`) and
-/// marks it summarized. Throws RecorderError.
-void store_summary(sqlite3* db, std::int64_t episode_id, const EpisodeData& data);
+/// One em_task_summary row in the making.
+struct TaskSummary {
+  std::int64_t occurrences = 0;
+  std::vector<double> durations;  // of the contexts that ended, in id order
+  std::map<std::string, std::int64_t> failures;
+};
+/// Per task type.
+using Summary = std::map<std::string, TaskSummary>;
+
+/// The summary of a memory held in memory.
+Summary summarize(const EpisodeData& data);
+
+/// Writes the em_task_summary rows of memory `episode_id` and marks it summarized.
+/// Throws RecorderError.
+void store_summary(sqlite3* db, std::int64_t episode_id, const Summary& summary);
 
 }  // namespace autoexp::recorder::internal

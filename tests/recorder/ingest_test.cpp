@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <fmt/format.h>
+
 #include <fstream>
 
 #include "recorder/episode_data.h"
@@ -204,4 +206,47 @@ TEST_CASE("recorder ingest: ensure_schema upgrades a version-1 archive", "[recor
   CHECK(table.contexts == 6);
   CHECK(query_int(archive.get(), "SELECT summarized FROM em_episodes WHERE source_key = 'old'") ==
         0);
+}
+
+TEST_CASE("recorder ingest: large memories are copied row for row", "[recorder][ingest]") {
+  ScratchDir dir;
+  {
+    ManualClock clock;
+    RecorderOptions options;
+    options.episode_db = dir / "episode.db";
+    options.clock = clock.function();
+    Recorder rec(std::move(options));
+    // 37 contexts, 111 parameters, 37 transforms: several multi-row statements plus a rest.
+    for (int i = 0; i < 37; ++i) {
+      clock.now += 0.5;
+      auto c = rec.begin_context(i % 2 ? "A" : "B");
+      c.rtp("pose", Pose{"map", 1.0 * i, 2, 3, 0, 0, 0, 1}).rtp("name", fmt::format("n{}", i));
+      c.argument("flag", i % 3 == 0);
+      rec.record_transform("base", Pose{"map", 0.1 * i, 0, 0, 0, 0, 0, 1});
+    }
+  }
+  auto archive = make_archive(dir / "archive.db");
+  const auto r = ingest_episode(archive.get(), dir / "episode.db", "big");
+  auto episode = internal::open_database(dir / "episode.db", internal::OpenMode::kReadOnly);
+  const auto original = load_episode(episode.get(), 1);
+  const auto copy = load_episode(archive.get(), r.em_episode_id);
+  REQUIRE(copy.contexts.size() == 37);
+  REQUIRE(copy.parameters.size() == 111);
+  REQUIRE(copy.transforms.size() == 37);
+  for (std::size_t i = 0; i < copy.contexts.size(); ++i) {
+    CHECK(copy.contexts[i].task_type == original.contexts[i].task_type);
+    CHECK(copy.contexts[i].start_sim == original.contexts[i].start_sim);
+    CHECK(copy.contexts[i].end_sim == original.contexts[i].end_sim);
+    CHECK(copy.contexts[i].start_wall == original.contexts[i].start_wall);
+  }
+  for (std::size_t i = 0; i < copy.parameters.size(); ++i) {
+    CHECK(copy.parameters[i].seq == original.parameters[i].seq);
+    CHECK(copy.parameters[i].name == original.parameters[i].name);
+    CHECK(copy.parameters[i].value == original.parameters[i].value);
+    CHECK(copy.parameters[i].context_id == original.parameters[i].context_id);
+  }
+  for (std::size_t i = 0; i < copy.transforms.size(); ++i) {
+    CHECK(copy.transforms[i].pose == original.transforms[i].pose);
+    CHECK(copy.transforms[i].time_sim == original.transforms[i].time_sim);
+  }
 }
