@@ -60,7 +60,8 @@ std::string_view column_view(const Statement& stmt, int column) {
   return data ? std::string_view(data, size) : std::string_view();
 }
 
-std::string histogram_cell(const TaskTypeStats& row) {
+// `min_width` and `max_width`: columns for the two numbers, so that bars line up.
+std::string histogram_cell(const TaskTypeStats& row, std::size_t min_width, std::size_t max_width) {
   if (row.finished == 0) return "-";
   static const char* const kBlocks[] = {"▁", "▂", "▃", "▄", "▅", "▆", "▇", "█"};
   const double top = *std::max_element(row.histogram.begin(), row.histogram.end());
@@ -73,7 +74,7 @@ std::string histogram_cell(const TaskTypeStats& row) {
       bars += kBlocks[level];
     }
   }
-  return fmt::format("{:.2f} {} {:.2f}", row.min_s, bars, row.max_s);
+  return fmt::format("{:>{}.2f} {} {:>{}.2f}", row.min_s, min_width, bars, row.max_s, max_width);
 }
 
 }  // namespace
@@ -172,9 +173,15 @@ std::string format_stats(const StatsTable& table) {
   std::vector<std::string> header = {"Task", "Occurrences", "Time histogram (s)"};
   for (const auto& c : table.failure_classes) header.push_back(internal::printable(c));
   cells.push_back(header);
+  std::size_t min_width = 0, max_width = 0;
+  for (const auto& row : table.rows) {
+    min_width = std::max(min_width, fmt::format("{:.2f}", row.min_s).size());
+    max_width = std::max(max_width, fmt::format("{:.2f}", row.max_s).size());
+  }
   for (const auto& row : table.rows) {
     std::vector<std::string> line = {internal::printable(row.task_type),
-                                     std::to_string(row.occurrences), histogram_cell(row)};
+                                     std::to_string(row.occurrences),
+                                     histogram_cell(row, min_width, max_width)};
     for (const auto& c : table.failure_classes) {
       const auto it = row.failures.find(c);
       line.push_back(std::to_string(it == row.failures.end() ? 0 : it->second));
