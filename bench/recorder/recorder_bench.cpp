@@ -288,7 +288,7 @@ int main(int argc, char** argv) {
     // queue, where the plan thread waits whenever the writer falls behind.
     bench_enqueue(dir, events, static_cast<std::size_t>(events) + 16);
     bench_enqueue(dir, events, 0);
-    bench_archive(dir, episodes);
+    if (episodes > 0) bench_archive(dir, episodes);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "recorder_bench: %s\n", e.what());
     return 1;
