@@ -262,6 +262,7 @@ void bench_archive(const std::filesystem::path& dir, int episodes) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // figures appear as they are measured
   long events = 1000000;
   int episodes = 10000;
   std::filesystem::path dir = std::filesystem::temp_directory_path() / "autoexp-recorder-bench";
@@ -287,7 +288,7 @@ int main(int argc, char** argv) {
     // queue, where the plan thread waits whenever the writer falls behind.
     bench_enqueue(dir, events, static_cast<std::size_t>(events) + 16);
     bench_enqueue(dir, events, 0);
-    bench_archive(dir, episodes);
+    if (episodes > 0) bench_archive(dir, episodes);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "recorder_bench: %s\n", e.what());
     return 1;
