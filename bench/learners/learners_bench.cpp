@@ -10,6 +10,7 @@
 #include "bench/learners/synthetic_data.h"
 #include "learners/arff.h"
 #include "learners/j48.h"
+#include "learners/mmvg.h"
 #include "learners/reptree.h"
 
 using namespace autoexp::learners;
@@ -36,13 +37,36 @@ int main(int argc, char** argv) {
   double missing = 0.05;
   std::uint64_t seed = 1;
   int repeats = 3;
+  int threads = 1;
+  std::size_t points = 100000;
   std::string out_dir;
+  bool skip_trees = false;
   app.add_option("--rows", rows, "rows of the tree benchmark table");
   app.add_option("--missing", missing, "fraction of missing values per attribute");
   app.add_option("--seed", seed, "generator seed");
   app.add_option("--repeats", repeats, "timed repetitions (the best is reported)");
   app.add_option("--out", out_dir, "write bench.arff and our trees into this folder");
+  app.add_option("--threads", threads, "J48 growing threads");
+  app.add_option("--points", points, "MMVG points");
+  app.add_flag("--skip-trees", skip_trees, "only the MMVG benchmark");
   CLI11_PARSE(app, argc, argv);
+
+  // MMVG: 4-D points (x, y, theta as an angle, a fourth linear parameter), kmax 10.
+  {
+    const auto rows = bench::mmvg_benchmark_points(points, 4, seed);
+    const std::vector<MmvgDimension> dims = {MmvgDimension::linear("x"), MmvgDimension::linear("y"),
+                                             MmvgDimension::angle("theta", false),
+                                             MmvgDimension::linear("p")};
+    MmvgOptions o;
+    o.kmax = 10;
+    double best = 1e300;
+    Mmvg model;
+    for (int i = 0; i < repeats; ++i)
+      best = std::min(best, seconds([&] { model = Mmvg::fit(rows, dims, o); }));
+    std::printf("MMVG fit: %zu 4-D points, kmax 10: %.3f s (best of %d), k = %d\n", points, best,
+                repeats, model.mixtures()[0].k);
+  }
+  if (skip_trees) return 0;
 
   Dataset data;
   const double generate = seconds([&] { data = bench::tree_benchmark_data(rows, missing, seed); });
@@ -53,12 +77,14 @@ int main(int argc, char** argv) {
   double best_j48 = 1e300, best_rep = 1e300;
   J48 j48;
   RepTree rep;
+  J48Options j48_options;
+  j48_options.threads = threads;
   for (int i = 0; i < repeats; ++i) {
-    best_j48 = std::min(best_j48, seconds([&] { j48 = J48::train(data); }));
+    best_j48 = std::min(best_j48, seconds([&] { j48 = J48::train(data, j48_options); }));
     best_rep = std::min(best_rep, seconds([&] { rep = RepTree::train(data); }));
   }
-  std::printf("J48 (-C 0.25 -M 2): %.3f s (best of %d), %d leaves, size %d\n", best_j48, repeats,
-              j48.num_leaves(), j48.num_nodes());
+  std::printf("J48 (-C 0.25 -M 2, %d thread%s): %.3f s (best of %d), %d leaves, size %d\n", threads,
+              threads == 1 ? "" : "s", best_j48, repeats, j48.num_leaves(), j48.num_nodes());
   std::printf("REPTree (defaults): %.3f s (best of %d), size %d\n", best_rep, repeats,
               rep.num_nodes());
   if (!out_dir.empty()) {
