@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   std::size_t points = 100000;
   std::string out_dir;
   bool skip_trees = false;
+  bool skip_mmvg = false;
   app.add_option("--rows", rows, "rows of the tree benchmark table");
   app.add_option("--missing", missing, "fraction of missing values per attribute");
   app.add_option("--seed", seed, "generator seed");
@@ -49,10 +50,11 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "J48 growing threads");
   app.add_option("--points", points, "MMVG points");
   app.add_flag("--skip-trees", skip_trees, "only the MMVG benchmark");
+  app.add_flag("--skip-mmvg", skip_mmvg, "only the tree benchmarks");
   CLI11_PARSE(app, argc, argv);
 
   // MMVG: 4-D points (x, y, theta as an angle, a fourth linear parameter), kmax 10.
-  {
+  if (!skip_mmvg) {
     const auto rows = bench::mmvg_benchmark_points(points, 4, seed);
     const std::vector<MmvgDimension> dims = {MmvgDimension::linear("x"), MmvgDimension::linear("y"),
                                              MmvgDimension::angle("theta", false),

@@ -94,8 +94,11 @@ SortedSet make_sorted_set(C45Context& context, const std::vector<std::uint32_t>&
       if (values.empty() || values.back() != pv.first) values.push_back(pv.first);
     }
     if (n != data.num_rows()) {
+      // Some rows are not in the set (a missing class, or held out for pruning): Weka still
+      // takes split points from every row of its input.
+      values.clear();
       for (std::size_t r = 0; r < data.num_rows(); ++r) {
-        if (context.klass[r] < 0 && !is_missing(column[r])) values.push_back(column[r]);
+        if (!is_missing(column[r])) values.push_back(column[r]);
       }
       std::sort(values.begin(), values.end());
       values.erase(std::unique(values.begin(), values.end()), values.end());
