@@ -5,3 +5,5 @@ add_library(autoexp::learners ALIAS autoexp_learners)
 target_include_directories(autoexp_learners PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(autoexp_learners PUBLIC autoexp::build_info)
 target_link_libraries(autoexp_learners PUBLIC autoexp::recorder Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt CLI11::CLI11 Threads::Threads)
+# The experience models (model_version.cpp) check their files with SHA-256.
+target_link_libraries(autoexp_learners PRIVATE OpenSSL::Crypto)
