@@ -147,6 +147,8 @@ RunSummary run_campaign(const Experiment& ex, const RunOptions& o) {
       count_of(counts, "planned") + count_of(counts, "running") + count_of(counts, "interrupted");
   archive.set_campaign_state(campaign->id, unfinished == 0 ? "finished" : "stopped");
   summary.status.campaign.state = unfinished == 0 ? "finished" : "stopped";
+  ctx.log->info("{}: {}{}", summary.status.campaign.state, ctx.progress.final_line(),
+                summary.stop_reason.empty() ? "" : " (" + summary.stop_reason + ")");
   if (o.progress) o.progress(ctx.progress.final_line());
   return summary;
 }

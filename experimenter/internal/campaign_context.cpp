@@ -3,6 +3,8 @@
 
 #include <cstdio>
 
+#include <spdlog/sinks/basic_file_sink.h>
+
 namespace autoexp::experimenter::internal {
 
 CampaignContext::CampaignContext(const Experiment& experiment, const RunOptions& options,
@@ -15,7 +17,18 @@ CampaignContext::CampaignContext(const Experiment& experiment, const RunOptions&
       jobs(options.jobs.value_or(experiment.campaign.jobs)),
       retries(options.retries.value_or(experiment.campaign.retries)),
       progress(campaign.episodes_planned, archive_.status(campaign.id), options.interactive),
-      schedule(experiment, archive_, campaign.id, summary_.archive, options.autoexp_program) {}
+      schedule(experiment, archive_, campaign.id, summary_.archive, options.autoexp_program) {
+  const auto dir = std::filesystem::absolute(summary.archive).parent_path() /
+                   ("campaign-" + std::to_string(campaign.id));
+  std::filesystem::create_directories(dir);
+  auto sink =
+      std::make_shared<spdlog::sinks::basic_file_sink_mt>((dir / "supervisor.log").string());
+  log = std::make_shared<spdlog::logger>("campaign-" + std::to_string(campaign.id), sink);
+  log->set_pattern("%Y-%m-%d %H:%M:%S.%e %l %v");
+  log->flush_on(spdlog::level::info);
+  log->info("campaign {} '{}' {} with {} jobs, {} retries; archive {}", campaign.id, campaign.name,
+            summary.resumed ? "resumed" : "started", jobs, retries, summary.archive.string());
+}
 
 void CampaignContext::assign_models(EpisodeRecord& e) const {
   e.model_version = schedule.models_for(e.index).version;
@@ -25,7 +38,9 @@ bool CampaignContext::build_models_if_due(std::int64_t next_index) {
   const bool nightly = schedule.nightly_due(std::time(nullptr));
   if (!nightly && !schedule.needs_build_before(next_index)) return false;
   if (o.progress) o.progress("learning models before episode " + std::to_string(next_index));
+  log->info("learning models for episodes from {} on", next_index);
   const auto built = schedule.build(next_index, next_index, nightly, o.stop);
+  if (built) log->info("models {}: {} ({})", built->version, built->status, built->detail);
   if (built && o.progress)
     o.progress("models " + built->version + ": " + built->status +
                (built->status == "built" ? "" : " (" + built->detail + "); previous models stay"));
@@ -65,6 +80,12 @@ bool CampaignContext::conclude(EpisodeRecord& e, std::int64_t attempt_id,
     ++e.infrastructure_failures;
   }
   archive.finish_attempt(e, attempt_id, result, final, dir / "episode.db", o.ingest);
+  log->info("episode {} (attempt row {}): {}{}{}{} ({:.1f} s, models '{}')", e.index, attempt_id,
+            to_string(result.status), final ? "" : " (will re-run)",
+            result.failure_worker.empty() ? "" : " in " + result.failure_worker,
+            result.failure_detail.empty() ? "" : ": " + result.failure_detail,
+            result.ended_at - result.started_at, e.model_version);
+  if (!result.cleaners_ok) log->warn("cleaner failed: {}", result.cleaner_failure);
   std::lock_guard lock(mutex);
   progress.attempt_finished(result, final);
   if (result.cleaners_ok) {

@@ -4,7 +4,10 @@
 
 #include <atomic>
 #include <filesystem>
+#include <memory>
 #include <mutex>
+
+#include <spdlog/logger.h>
 
 #include "experimenter/archive.h"
 #include "experimenter/campaign.h"
@@ -27,7 +30,8 @@ struct CampaignContext {
 
   std::mutex mutex;  // guards progress, the cleaner counter and summary
   Progress progress;
-  ModelSchedule schedule;  // model versions per batch; learner runs
+  ModelSchedule schedule;               // model versions per batch; learner runs
+  std::shared_ptr<spdlog::logger> log;  // campaign-<id>/supervisor.log: every decision
   int consecutive_cleaner_failures = 0;
   std::atomic<bool> stop_pool{false};  // set by the cleaner rule or a fatal error
 
