@@ -1,5 +1,6 @@
 // Registration of the learners sub-commands of `autoexp`: `tree` (J48 / REPTree with Weka's
-// options and output) and `mmvg` (MMVG costmaps). The work is in learners/commands.h.
+// options and output), `mmvg` (MMVG costmaps) and `learn` (a model version from an archive). The
+// work is in learners/commands.h.
 #include "learners/cli.h"
 
 #include <cstdio>
@@ -7,6 +8,7 @@
 #include <memory>
 
 #include "learners/commands.h"
+#include "learners/internal/learn_command.h"
 
 namespace autoexp::learners {
 
@@ -86,6 +88,7 @@ void add_mmvg(CLI::App& app) {
 void add_commands(CLI::App& app) {
   add_tree(app);
   add_mmvg(app);
+  internal::add_learn_command(app);
 }
 
 }  // namespace autoexp::learners
