@@ -115,7 +115,7 @@ OutcomeDistribution ExpectationModel::predict(const GttNode& node, const Paramet
     probs.probabilities[kSuccess] = success;
   }
   // Children as a sequence: probs[f] += P(child fails with f, escalated) * P(success so far).
-  for (const auto& [type, child] : node.children) {
+  for (const GttNode* child : node.ordered_children()) {
     const OutcomeDistribution sub = predict(*child, params, options);
     if (!sub.known) continue;
     probs.known = true;

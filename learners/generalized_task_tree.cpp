@@ -1,6 +1,7 @@
 // Algorithm 5.3 (task tree generalization) and the tree's JSON form.
 #include "learners/generalized_task_tree.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -41,6 +42,7 @@ struct Tally {
   std::set<std::pair<std::int64_t, std::int64_t>> parents;  // (episode, parent context)
   std::map<std::string, std::int64_t> failed, escalated, originated;
   std::vector<double> durations;
+  double sibling_index_sum = 0;
 };
 
 void finish_stats(GttNode& node, Tally& t) {
@@ -87,9 +89,21 @@ void finish_tree(GttNode& node, std::map<const GttNode*, Tally>& tallies) {
   for (auto& [type, child] : node.children) {
     Tally& t = tallies[child.get()];
     finish_stats(*child, t);
-    child->presence = node.instances > 0 ? std::min(1.0, static_cast<double>(t.parents.size()) /
-                                                             static_cast<double>(node.instances))
-                                         : 1.0;
+    const double ran = static_cast<double>(t.parents.size());
+    if (node.path.empty()) {  // top level: share of the memories
+      child->presence =
+          node.instances > 0 ? std::min(1.0, ran / static_cast<double>(node.instances)) : 1.0;
+    } else {  // ran it, or succeeded without it
+      double without = 0;
+      for (const auto& ind : node.individuals) {
+        if (ind.outcome == recorder::kSuccessOutcome &&
+            !t.parents.count({ind.episode, ind.context}))
+          ++without;
+      }
+      child->presence = ran + without > 0 ? ran / (ran + without) : 1.0;
+    }
+    child->order =
+        child->instances > 0 ? t.sibling_index_sum / static_cast<double>(child->instances) : 0.0;
     finish_tree(*child, tallies);
   }
 }
@@ -105,6 +119,7 @@ nlohmann::json node_json(const GttNode& n) {
                    {"min", n.duration.min},
                    {"max", n.duration.max}};
   j["presence"] = n.presence;
+  j["order"] = n.order;
   j["origin"] = n.origin;
   j["escalation"] = n.escalation;
   j["columns"] = n.columns;
@@ -159,6 +174,7 @@ std::unique_ptr<GttNode> node_from_json(const nlohmann::json& j, std::vector<std
   n->duration.min = number_field(d, "min", where + ".duration");
   n->duration.max = number_field(d, "max", where + ".duration");
   n->presence = number_field(j, "presence", where);
+  n->order = number_field(j, "order", where);
   n->origin = share_map(field(j, "origin", where), where + ".origin");
   n->escalation = share_map(field(j, "escalation", where), where + ".escalation");
   for (const auto& c : array_field(j, "columns", where)) {
@@ -265,6 +281,7 @@ GeneralizedTaskTree GeneralizedTaskTree::build(const ExperienceSet& set) {
     if (t.context_id < 1 || t.context_id > static_cast<std::int64_t>(contexts.size())) continue;
     const recorder::ContextRecord& ctx = contexts[t.context_id - 1];
     tally.parents.emplace(t.episode_id, ctx.parent_id);
+    tally.sibling_index_sum += static_cast<double>(ctx.sibling_index);
     if (t.outcome == recorder::kSuccessOutcome) continue;
     ++tally.failed[t.outcome];
     if (mem->second.thrown.count({t.context_id, t.outcome}) ||
@@ -282,6 +299,14 @@ GeneralizedTaskTree GeneralizedTaskTree::build(const ExperienceSet& set) {
   }
   finish_tree(root, tallies);
   return tree;
+}
+
+std::vector<const GttNode*> GttNode::ordered_children() const {
+  std::vector<const GttNode*> out;
+  for (const auto& [type, c] : children) out.push_back(c.get());
+  std::stable_sort(out.begin(), out.end(),
+                   [](const GttNode* a, const GttNode* b) { return a->order < b->order; });
+  return out;
 }
 
 const GttNode* GeneralizedTaskTree::find(std::span<const std::string> path) const {

@@ -46,8 +46,14 @@ struct GttNode {
   std::int64_t instances = 0;     ///< contexts at this node (the root: memories)
   std::map<std::string, std::int64_t> outcomes;  ///< outcome class → contexts
   DurationStats duration;
-  /// Share of the parent node's instances that ran this node at least once (0..1).
+  /// How optional the node is (0..1): of the parent node's instances that ran this node or
+  /// succeeded without it, the share that ran it. Parent instances that failed without
+  /// running it (they failed before getting here) do not count. Top-level nodes: the share
+  /// of memories that ran them.
   double presence = 1;
+  /// Where the node runs among its siblings: the mean sibling index of its contexts (the
+  /// order in which predict() treats children as a sequence).
+  double order = 0;
   /// Per failure class f: share of this node's f-outcomes after which the parent context
   /// ended with f too (the failure escalated instead of being handled).
   std::map<std::string, double> escalation;
@@ -57,6 +63,8 @@ struct GttNode {
   /// Feature names of the individuals' values, sorted.
   std::vector<std::string> columns;
   std::vector<Individual> individuals;
+  /// The children in execution order (by `order`, then type).
+  std::vector<const GttNode*> ordered_children() const;
   /// Children by task type.
   std::map<std::string, std::unique_ptr<GttNode>> children;
 
