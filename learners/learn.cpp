@@ -7,6 +7,7 @@
 #include "learners/failure_strategies.h"
 #include "learners/generalized_task_tree.h"
 #include "learners/model_version.h"
+#include "learners/prototypical_experience.h"
 
 namespace autoexp::learners {
 
@@ -70,6 +71,10 @@ nlohmann::json learn_models(const LearnOptions& options) {
   const FailureStrategies strategies = learn_failure_strategies(set);
   out.write_json("failure_strategies.json", failure_strategies_json(strategies));
 
+  // Prototypical experience with its ranked paths.
+  const PrototypicalExperience pe = PrototypicalExperience::build(set);
+  out.write_json("prototypical_experience.json", pe.to_json());
+
   // The manifest, last.
   nlohmann::json sources = nlohmann::json::array();
   std::int64_t control = 0;
@@ -98,7 +103,9 @@ nlohmann::json learn_models(const LearnOptions& options) {
                                {"task_tree_nodes", tree.root().size()},
                                {"residence_searches", searches},
                                {"costmaps", costmaps.costmaps.size()},
-                               {"strategy_keys", strategies.size()}}},
+                               {"strategy_keys", strategies.size()},
+                               {"pe_optional_nodes", pe.optional_count()},
+                               {"pe_paths", pe.paths().size()}}},
                              {"expectation", expectation_summary(models)}};
   out.finish(manifest);
   return ModelDirectory::open(options.out).manifest();

@@ -1,6 +1,7 @@
 // `autoexp learn`: one model version built from an archive — residence priors, expectation
 // models (generalized task tree, J48 per task type for the outcome, REPTree for the duration),
-// MMVG costmaps of successful grasp base poses, learned failure strategies — and its
+// MMVG costmaps of successful grasp base poses, learned failure strategies, the prototypical
+// experience with its ranked paths — and its
 // manifest.json, written last. The same archive and options give byte-identical files.
 #pragma once
 
