@@ -9,11 +9,15 @@
 #include <iostream>
 #include <memory>
 
+#include "experimenter/ask.h"
 #include "experimenter/campaign.h"
+#include "experimenter/campaign_export.h"
 #include "experimenter/experiment_parser.h"
 #include "experimenter/ingest_glue.h"
 #include "experimenter/internal/campaign_context.h"
 #include "experimenter/progress.h"
+#include "experimenter/replay.h"
+#include "experimenter/report.h"
 #include "experimenter/signals.h"
 #include "experimenter/slurm_task.h"
 #include "experimenter/status_report.h"
@@ -257,6 +261,10 @@ void add_commands(CLI::App& app) {
   add_status(app);
   add_cancel(app);
   add_slurm_task(app);
+  add_report_command(app);
+  add_replay_command(app);
+  add_ask_command(app);
+  add_campaign_export_command(app);
 }
 
 }  // namespace autoexp::experimenter

@@ -2,12 +2,17 @@
 autoexp_add_test(experimenter_test
   SOURCES parser_test.cpp matcher_test.cpp variance_test.cpp episode_runner_test.cpp
           campaign_test.cpp ingest_test.cpp test_support.cpp
-  LIBS autoexp::experimenter)
+          report_test.cpp replay_test.cpp ask_test.cpp campaign_export_test.cpp
+          morning_support.cpp
+  LIBS autoexp::experimenter PNG::PNG)
 # A worker that writes a real episode.db (through the recorder) for the ingest tests.
 add_executable(em_worker em_worker.cpp)
 target_link_libraries(em_worker PRIVATE autoexp::recorder)
+# The deterministic table-setting-like worker of the report/ask/replay/export tests.
+add_executable(morning_worker morning_worker.cpp)
+target_link_libraries(morning_worker PRIVATE autoexp::recorder autoexp::learners)
 # The kill/resume tests run the real `autoexp` program.
-add_dependencies(experimenter_test autoexp em_worker)
+add_dependencies(experimenter_test autoexp em_worker morning_worker)
 
 # The Slurm backend against a real single-node Slurm: the fixture starts and stops it.
 autoexp_add_test(experimenter_slurm_test
