@@ -189,7 +189,9 @@ Section learning_curve(const Context& c) {
     success.push_back(sr);
     duration.push_back(du);
     failures.push_back(total);
-    for (auto& [cls, series] : per_class) failures.push_back(series);
+    // Per class for the batches themselves; control episodes as one total line.
+    if (!control)
+      for (auto& [cls, series] : per_class) failures.push_back(series);
   }
   std::string h;
   if (order.size() < 2)

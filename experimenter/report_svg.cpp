@@ -74,7 +74,8 @@ std::string svg_curves(const std::string& title, const std::vector<std::string>&
                        const std::vector<CurveSeries>& series, const std::string& y_label,
                        std::optional<double> y_max, bool percent) {
   Frame f;
-  f.width = std::max(400.0, 120.0 + 70.0 * static_cast<double>(x_labels.size()));
+  f.width = std::max(series.size() > 4 ? 480.0 : 400.0,
+                     120.0 + 70.0 * static_cast<double>(x_labels.size()));
   f.height = 260;
   f.bottom = 44 + 16 * static_cast<double>((series.size() + 1) / 2);
   double top = 0;

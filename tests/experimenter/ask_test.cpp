@@ -116,7 +116,7 @@ TEST_CASE("hardest: failure rates by object, location and arm add up", "[ask]") 
   CHECK_THROWS_AS(ask_hardest(a, {}, {"colour"}), AskError);
 }
 
-TEST_CASE("what-happened tells every task in order; why-failed gives the chain", "[ask]") {
+TEST_CASE("what-happened tells every task in order, why-failed gives the chain", "[ask]") {
   const AskArchive a(morning_archive());
   const auto failed = first_episode(a, false);
   const auto story = ask_what_happened(a, failed.id);

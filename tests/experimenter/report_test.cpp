@@ -3,13 +3,17 @@
 #include <catch2/catch.hpp>
 
 #include <png.h>
+#include <sqlite3.h>
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
 
+#include "experimenter/campaign_export.h"
 #include "experimenter/report.h"
 #include "experimenter/report_html.h"
+#include "learners/j48.h"
 #include "morning_support.h"
 #include "test_support.h"
 
@@ -151,4 +155,62 @@ TEST_CASE("the report renders in headless Chromium", "[report][chromium]") {
   }
   CHECK(ink > p.rgba.size() / 4 / 50);  // > 2% of the page
   CHECK(colours.size() > 50);
+}
+
+TEST_CASE("model sections render as soon as model versions and files exist", "[report]") {
+  // A copy of the campaign archive as the experience loop would leave it: a second batch run
+  // with model version v1 (some of it control episodes), v1's directory holding a J48 model
+  // trained on the pick-up tasks and an MMVG costmap.
+  const auto dir = scratch_dir("report-models");
+  const auto archive = dir / "archive.db";
+  std::filesystem::copy_file(morning_archive(), archive);
+  const auto models = dir / "models" / "v1";
+  std::filesystem::create_directories(models);
+  {
+    const AskArchive a(archive);
+    CampaignExportOptions o;
+    o.task_type = "pick-up";
+    const auto t = campaign_table(a, o);
+    const auto col = [&](const std::string& n) {
+      return static_cast<std::size_t>(std::find(t.columns.begin(), t.columns.end(), n) -
+                                      t.columns.begin());
+    };
+    autoexp::learners::Dataset data(
+        "pick-up", {autoexp::learners::Attribute::numeric("distance"),
+                    autoexp::learners::Attribute::nominal("outcome", {"Success", "Failure"})});
+    for (const auto& row : t.rows) {
+      const double values[] = {std::stod(*row[col("distance")]),
+                               *row[col("outcome")] == "Success" ? 0.0 : 1.0};
+      data.add_row(values);
+    }
+    const auto tree = autoexp::learners::J48::train(data);
+    std::ofstream(models / "expectation-pick-up.json") << tree.to_json().dump();
+    std::ofstream(models / "mmvg-pick-up.json")
+        << R"({"object": "Plate", "clusters": [{"mean": [-0.6, 0.0, 0.0], "covariance": [[0.01, 0, 0], [0, 0.02, 0], [0, 0, 0.1]]}, {"mean": [-0.3, 0.5, 0.0], "covariance": [[0.01, 0.004, 0], [0.004, 0.01, 0], [0, 0, 0.1]]}]})";
+  }
+  sqlite3* db = nullptr;
+  REQUIRE(sqlite3_open(archive.c_str(), &db) == SQLITE_OK);
+  const std::string sql =
+      "INSERT INTO model_versions(campaign_id, version, directory, built_at, source_episodes, "
+      "status) VALUES (1, 'v1', '" +
+      models.string() +
+      "', 1700000000, 12, 'built');"
+      "UPDATE episodes SET model_version = 'v1' WHERE episode_index >= 12;"
+      "UPDATE episodes SET is_control = 1 WHERE episode_index >= 20;";
+  REQUIRE(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr) == SQLITE_OK);
+  sqlite3_close(db);
+
+  const AskArchive a(archive);
+  ReportOptions o;
+  o.out = dir / "report.html";
+  o.episode_trees = false;
+  const ReportSummary s = write_report(a, o);
+  const std::string html = read(s.file);
+  CHECK(s.absent.empty());
+  CHECK(html.find("Only one batch so far") == std::string::npos);
+  CHECK(html.find("(control episodes)") != std::string::npos);
+  CHECK(html.find("J48 pruned tree") != std::string::npos);
+  CHECK(html.find("MMVG costmap v1: mmvg-pick-up.json") != std::string::npos);
+  CHECK(html.find("No MMVG costmaps") == std::string::npos);
+  for (const auto& b : svg_bodies(html)) CHECK(draws_something(b));
 }
