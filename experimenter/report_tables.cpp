@@ -1,6 +1,7 @@
 // Report sections from SQL over the task trees: Table 7.2, the failure taxonomy and the
 // generalized task tree of the campaign.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <set>
@@ -52,11 +53,13 @@ recorder::StatsTable campaign_stats(const Context& c) {
     r.min_s = *std::min_element(d.begin(), d.end());
     r.max_s = *std::max_element(d.begin(), d.end());
     const double step = (r.max_s - r.min_s) / 10;
+    std::array<std::int64_t, 10> counts{};
     for (const double v : d) {
       int bar = step > 0 ? static_cast<int>(std::floor((v - r.min_s) / step)) : 0;
-      bar = std::clamp(bar, 0, 9);
-      r.histogram[static_cast<std::size_t>(bar)] += 1.0 / static_cast<double>(d.size());
+      ++counts[static_cast<std::size_t>(std::clamp(bar, 0, 9))];
     }
+    for (std::size_t i = 0; i < counts.size(); ++i)
+      r.histogram[i] = static_cast<double>(counts[i]) / static_cast<double>(d.size());
   }
   Statement f(c.archive.db(),
               "SELECT c.task_type, f.failure_class, count(*) FROM em_failures f JOIN em_contexts c "

@@ -214,3 +214,31 @@ TEST_CASE("model sections render as soon as model versions and files exist", "[r
   CHECK(html.find("No MMVG costmaps") == std::string::npos);
   for (const auto& b : svg_bodies(html)) CHECK(draws_something(b));
 }
+
+TEST_CASE("Table 7.2 of one campaign in a two-campaign archive equals the recorder's", "[report]") {
+  const auto dir = scratch_dir("report-two");
+  const auto archive = dir / "archive.db";
+  std::filesystem::copy_file(morning_archive(), archive);
+  const auto r = run_program(
+      {autoexp::experimenter::testing::autoexp_binary().string(), "run",
+       (autoexp::experimenter::testing::testdata() / "morning" / "tablesetting.yaml").string(),
+       "--archive", archive.string(), "--new-campaign", "--episodes", "3", "--seed", "5"},
+      {}, dir);
+  REQUIRE(r.exit_code == 0);
+  // The single-campaign archive's table (recorder::compute_stats) against campaign 1's.
+  const auto table_of = [](const std::filesystem::path& file, std::int64_t campaign) {
+    const AskArchive a(file);
+    ReportOptions o;
+    o.campaign = campaign;
+    o.out = file.parent_path() / ("table-" + std::to_string(campaign) + ".html");
+    o.episode_trees = false;
+    const std::string html = read(write_report(a, o).file);
+    const auto start = html.find("<section id=\"table-7-2\">");
+    return html.substr(start, html.find("</section>", start) - start);
+  };
+  const auto one = scratch_dir("report-one") / "archive.db";
+  std::filesystem::copy_file(morning_archive(), one);
+  CHECK(table_of(archive, 1) == table_of(one, 1));
+  CHECK(table_of(archive, 2) != table_of(archive, 1));
+  CHECK(table_of(archive, 2).find("3 memories") != std::string::npos);
+}
