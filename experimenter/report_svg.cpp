@@ -231,8 +231,29 @@ std::string svg_paths(const std::string& title, const std::vector<std::vector<Ma
       std::clamp(3.0 / std::max<double>(1, static_cast<double>(paths.size())), 0.06, 0.6);
   for (const auto& path : paths) {
     if (path.size() < 2) continue;
+    // Straight runs become one segment: points are dropped while every one of them lies
+    // within 0.7 px of the line from the last kept point to the current one.
+    using Pixel = std::pair<double, double>;
+    std::vector<Pixel> kept = {{f.px(path[0].x), f.py(path[0].y)}}, run;
+    auto off_line = [](const Pixel& k, const Pixel& q, const Pixel& p) {
+      const double dx = q.first - k.first, dy = q.second - k.second;
+      const double length = std::hypot(dx, dy);
+      return length > 0 ? std::abs(dy * (p.first - k.first) - dx * (p.second - k.second)) / length
+                        : std::hypot(p.first - k.first, p.second - k.second);
+    };
+    for (std::size_t i = 1; i < path.size(); ++i) {
+      const Pixel q = {f.px(path[i].x), f.py(path[i].y)};
+      bool straight = true;
+      for (const auto& p : run) straight = straight && off_line(kept.back(), q, p) <= 0.7;
+      if (!straight) {
+        kept.push_back(run.back());
+        run.clear();
+      }
+      run.push_back(q);
+    }
+    if (!run.empty()) kept.push_back(run.back());
     std::string points;
-    for (const auto& p : path) points += fmt::format("{:.1f},{:.1f} ", f.px(p.x), f.py(p.y));
+    for (const auto& [x, y] : kept) points += fmt::format("{:.0f},{:.0f} ", x, y);
     out += fmt::format(
         "<polyline points=\"{}\" fill=\"none\" stroke=\"#1f3f9f\" stroke-width=\"2\" "
         "stroke-opacity=\"{:.3f}\" stroke-linejoin=\"round\"/>",
