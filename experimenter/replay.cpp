@@ -67,7 +67,13 @@ ReplayResult replay_episode(const AskArchive& archive, std::int64_t episode_id,
   request.episode_index = episode.index;
   request.seed = episode.seed;
   request.variance = episode.variance;
-  request.models = episode.model_version;
+  // AUTOEXP_MODELS: the directory of the episode's model version ("" before the first).
+  for (const auto& v : archive.model_versions(campaign.id))
+    if (!episode.model_version.empty() && v.version == episode.model_version)
+      request.models = v.directory;
+  if (!episode.model_version.empty() && request.models.empty())
+    throw AskError("episode " + std::to_string(episode_id) + " used model version " +
+                   episode.model_version + ", which model_versions does not list");
   request.episode_dir = result.episode_dir;
   request.command_dir = fs::path(campaign.experiment_file).parent_path();
   request.extra_path = options.extra_path;

@@ -1,5 +1,5 @@
 // `autoexp replay`: re-runs an archived episode with its stored seed, variance, model
-// version and the campaign's own experiment description (workers, checklists), then compares
+// version (AUTOEXP_MODELS = that version's directory in model_versions) and the campaign's own experiment description (workers, checklists), then compares
 // the new memory with the archived one field by field (simulated times, parameters,
 // failures, objects, transforms, metadata; wall-clock times are ignored) and reports the
 // first divergence. `--sample K` does this for K randomly chosen episodes: the determinism

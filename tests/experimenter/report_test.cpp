@@ -191,8 +191,8 @@ TEST_CASE("model sections render as soon as model versions and files exist", "[r
   sqlite3* db = nullptr;
   REQUIRE(sqlite3_open(archive.c_str(), &db) == SQLITE_OK);
   const std::string sql =
-      "INSERT INTO model_versions(campaign_id, version, directory, built_at, source_episodes, "
-      "status) VALUES (1, 'v1', '" +
+      "INSERT INTO model_versions(campaign_id, version, batch, directory, built_at, "
+      "source_episodes, status) VALUES (1, 'v1', 1, '" +
       models.string() +
       "', 1700000000, 12, 'built');"
       "UPDATE episodes SET model_version = 'v1' WHERE episode_index >= 12;"
