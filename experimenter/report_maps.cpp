@@ -11,6 +11,7 @@
 #include "experimenter/internal/sqlite.h"
 #include "experimenter/report_html.h"
 #include "experimenter/report_sections.h"
+#include "learners/model_file.h"
 #include "recorder/episode_data.h"
 
 namespace autoexp::experimenter::report {
@@ -74,53 +75,74 @@ DensityGrid kernel_density(const std::vector<GraspPoint>& points, double bandwid
   return g;
 }
 
-// The x/y marginal of an equally weighted Gaussian mixture (thesis Equation 5.3) found in a
-// model file: an array "clusters", "components" or "gaussians" of {"mean": [x, y, ...],
-// "covariance": [[..], ..]} anywhere in the JSON (depth <= 3).
-std::optional<DensityGrid> mixture_density(const nlohmann::json& j, int depth = 0) {
-  if (depth > 3 || !(j.is_object() || j.is_array())) return std::nullopt;
-  if (j.is_object())
-    for (const char* key : {"clusters", "components", "gaussians"}) {
-      if (!j.contains(key) || !j[key].is_array() || j[key].empty()) continue;
-      struct G {
-        double mx, my, a, b, d;  // mean and inverse of the 2x2 covariance [[a b][b d]]
-        double norm;
-      };
-      std::vector<G> gs;
-      double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-      for (const auto& g : j[key]) {
-        if (!g.is_object() || !g.contains("mean") || !g.contains("covariance")) return std::nullopt;
-        const auto& m = g["mean"];
-        const auto& cv = g["covariance"];
-        if (!m.is_array() || m.size() < 2 || !cv.is_array() || cv.size() < 2) return std::nullopt;
-        const double sxx = cv[0][0].get<double>(), sxy = cv[0][1].get<double>(),
-                     syy = cv[1][1].get<double>();
-        const double det = sxx * syy - sxy * sxy;
-        if (!(det > 0)) continue;
-        gs.push_back({m[0].get<double>(), m[1].get<double>(), syy / det, -sxy / det, sxx / det,
-                      1 / std::sqrt(det)});
-        const double sx = std::sqrt(sxx), sy = std::sqrt(syy);
-        x0 = std::min(x0, gs.back().mx - 3 * sx), x1 = std::max(x1, gs.back().mx + 3 * sx);
-        y0 = std::min(y0, gs.back().my - 3 * sy), y1 = std::max(y1, gs.back().my + 3 * sy);
-      }
-      if (gs.empty()) return std::nullopt;
-      DensityGrid grid{x0, x1, y0, y1, 60, 60, {}};
-      grid.values.assign(3600, 0);
-      for (int r = 0; r < 60; ++r)
-        for (int col = 0; col < 60; ++col) {
-          const double x = x0 + (col + 0.5) * (x1 - x0) / 60, y = y0 + (r + 0.5) * (y1 - y0) / 60;
-          double v = 0;
-          for (const auto& g : gs) {
-            const double dx = x - g.mx, dy = y - g.my;
-            v += g.norm * std::exp(-0.5 * (g.a * dx * dx + 2 * g.b * dx * dy + g.d * dy * dy));
-          }
-          grid.values[static_cast<std::size_t>(r * 60 + col)] = v / static_cast<double>(gs.size());
-        }
-      return grid;
+// Heat maps of a learned MMVG (learners/mmvg.h), one per mixture (combination of nominal
+// labels): over its first two linear dimensions (x, y), each cell the best mixture value
+// over 16 headings of its first angle dimension (the other linear dimensions at the first
+// Gaussian's mean). Empty when the model has fewer than two linear dimensions.
+std::vector<std::pair<std::string, DensityGrid>> mmvg_maps(const learners::Mmvg& model) {
+  using Kind = learners::MmvgDimension::Kind;
+  const auto& dims = model.dimensions();
+  std::vector<int> linear, feature_of(dims.size(), -1);
+  int angle = -1, feature = 0;
+  for (std::size_t d = 0; d < dims.size(); ++d) {
+    feature_of[d] = feature;
+    if (dims[d].kind == Kind::kLinear) linear.push_back(static_cast<int>(d)), feature += 1;
+    if (dims[d].kind == Kind::kAngle) {
+      if (angle < 0) angle = static_cast<int>(d);
+      feature += model.options().original_tool ? 1 : 2;  // raw number or (cos, sin)
     }
-  for (const auto& [k, v] : j.items())
-    if (auto d = mixture_density(v, depth + 1)) return d;
-  return std::nullopt;
+  }
+  std::vector<std::pair<std::string, DensityGrid>> out;
+  if (linear.size() < 2) return out;
+  const int dx = linear[0], dy = linear[1];
+  for (const auto& mixture : model.mixtures()) {
+    if (mixture.gaussians.empty()) continue;
+    std::string label;
+    std::size_t nominal = 0;
+    std::vector<double> values(dims.size(), 0);
+    for (std::size_t d = 0; d < dims.size(); ++d) {
+      if (dims[d].kind == Kind::kNominal) {
+        const int l = nominal < mixture.labels.size() ? mixture.labels[nominal++] : 0;
+        values[d] = l;
+        if (l >= 0 && l < static_cast<int>(dims[d].labels.size()))
+          join_to(label, ", ", dims[d].name + "=" + dims[d].labels[static_cast<std::size_t>(l)]);
+      } else if (dims[d].kind == Kind::kLinear) {
+        values[d] = mixture.gaussians.front().mean(feature_of[d]);
+      }
+    }
+    DensityGrid g;
+    g.x_min = g.y_min = 1e300;
+    g.x_max = g.y_max = -1e300;
+    for (const auto& gauss : mixture.gaussians) {
+      const double sx = 3 * std::sqrt(gauss.covariance(feature_of[dx], feature_of[dx]));
+      const double sy = 3 * std::sqrt(gauss.covariance(feature_of[dy], feature_of[dy]));
+      g.x_min = std::min(g.x_min, gauss.mean(feature_of[dx]) - sx);
+      g.x_max = std::max(g.x_max, gauss.mean(feature_of[dx]) + sx);
+      g.y_min = std::min(g.y_min, gauss.mean(feature_of[dy]) - sy);
+      g.y_max = std::max(g.y_max, gauss.mean(feature_of[dy]) + sy);
+    }
+    g.columns = g.rows = 48;
+    g.values.assign(48 * 48, 0);
+    for (int r = 0; r < g.rows; ++r)
+      for (int c = 0; c < g.columns; ++c) {
+        values[static_cast<std::size_t>(dx)] =
+            g.x_min + (c + 0.5) * (g.x_max - g.x_min) / g.columns;
+        values[static_cast<std::size_t>(dy)] = g.y_min + (r + 0.5) * (g.y_max - g.y_min) / g.rows;
+        double best = 0;
+        for (int h = 0; h < (angle < 0 ? 1 : 16); ++h) {
+          if (angle >= 0) {
+            const double turn = 2 * 3.14159265358979323846 * h / 16;
+            values[static_cast<std::size_t>(angle)] = dims[static_cast<std::size_t>(angle)].degrees
+                                                          ? turn * 180 / 3.14159265358979323846
+                                                          : turn;
+          }
+          best = std::max(best, model.unnormalised(values));
+        }
+        g.values[static_cast<std::size_t>(r * g.columns + c)] = best;
+      }
+    out.emplace_back(label.empty() ? "all" : label, std::move(g));
+  }
+  return out;
 }
 
 }  // namespace
@@ -220,27 +242,33 @@ Section grasp_poses(const Context& c) {
          ". Green: successful grasps, red: failed ones, tick: robot heading. The heat map is a "
          "Gaussian kernel density (0.06 m) of the successful base poses, not the learned MMVG.</p>";
   }
-  // MMVG costmaps from the models.
+  // MMVG costmaps from the models (learners' model files of kind mmvg).
   int maps = 0;
   for (const auto& m : model_files(c)) {
-    const std::string name = m.file.filename().string();
     if (m.file.extension() != ".json") continue;
-    if (name.find("mmvg") == std::string::npos && name.find("costmap") == std::string::npos)
-      continue;
     std::ifstream in(m.file);
     const auto j = nlohmann::json::parse(in, nullptr, false);
-    if (j.is_discarded()) continue;
-    if (const auto d = mixture_density(j)) {
-      ++maps;
-      h += svg_grasps("MMVG costmap " + m.version + ": " + name, {}, d,
-                      "equally weighted mixture (Equation 5.3), x/y marginal");
+    if (j.is_discarded() || !j.is_object() || j.value("kind", "") != "mmvg") continue;
+    try {
+      const auto model = learners::model_from_document(j, m.file.string());
+      const auto& mmvg = std::get<learners::Mmvg>(model);
+      std::string dims;
+      for (const auto& d : mmvg.dimensions()) join_to(dims, ", ", d.name);
+      for (const auto& [label, grid] : mmvg_maps(mmvg)) {
+        ++maps;
+        h +=
+            svg_grasps("MMVG " + m.version + ": " + m.file.filename().string() + " (" + label + ")",
+                       {}, grid, "over (" + dims + "); best heading per cell");
+      }
+    } catch (const std::exception& e) {
+      h += absent_note(m.file.string() + ": unreadable MMVG model file: " + e.what());
     }
   }
   if (maps == 0)
     h += absent_note(
-        "No MMVG costmaps: no model version of this campaign holds a *mmvg*/*costmap* "
-        "JSON file with Gaussian clusters (mean, covariance). They appear once the "
-        "experience loop learns them.");
+        "No MMVG costmaps: no model version of this campaign holds an MMVG model file "
+        "(learners/model_file.h, kind mmvg). They appear once the experience loop learns "
+        "them.");
   s.html = h;
   return s;
 }

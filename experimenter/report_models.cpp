@@ -10,8 +10,7 @@
 
 #include "experimenter/report_html.h"
 #include "experimenter/report_sections.h"
-#include "learners/j48.h"
-#include "learners/reptree.h"
+#include "learners/model_file.h"
 
 namespace autoexp::experimenter {
 
@@ -49,10 +48,23 @@ std::string read_model_text(const fs::path& file, std::size_t limit) {
 
 namespace {
 
-// Weka text of every J48/REPTree model inside `j` (itself or nested up to depth 3).
+// Weka text of the J48/REPTree model in `j`: an autoexp model file (learners/model_file.h),
+// or a bare J48/REPTree JSON (header, options, tree) anywhere inside (depth <= 3).
 void find_trees(const nlohmann::json& j, const std::string& where, int depth,
                 std::vector<std::pair<std::string, std::string>>& out) {
   if (!j.is_object() || depth > 3) return;
+  if (j.contains("format") && j["format"] == learners::kModelFormat) {
+    try {
+      const auto model = learners::model_from_document(j, where);
+      if (const auto* tree = std::get_if<learners::J48>(&model))
+        out.emplace_back(where, tree->to_string());
+      else if (const auto* rep = std::get_if<learners::RepTree>(&model))
+        out.emplace_back(where, rep->to_string());
+    } catch (const std::exception& e) {
+      out.emplace_back(where, std::string("(unreadable model file: ") + e.what() + ")");
+    }
+    return;
+  }
   if (j.contains("tree") && j.contains("header") && j.contains("options")) {
     try {
       out.emplace_back(where, learners::J48::from_json(j).to_string());
@@ -61,11 +73,10 @@ void find_trees(const nlohmann::json& j, const std::string& where, int depth,
     }
     try {
       out.emplace_back(where, learners::RepTree::from_json(j).to_string());
-      return;
     } catch (const std::exception& e) {
       out.emplace_back(where, std::string("(not a J48 or REPTree model: ") + e.what() + ")");
-      return;
     }
+    return;
   }
   for (const auto& [key, value] : j.items()) find_trees(value, where + "/" + key, depth + 1, out);
 }
@@ -112,8 +123,8 @@ Section decision_trees(const Context& c) {
   }
   if (trees == 0)
     h += absent_note(
-        "The model directories hold no J48/REPTree models (JSON with header, options "
-        "and tree, or Weka text files).");
+        "The model directories hold no J48/REPTree models (autoexp model files or Weka text "
+        "files).");
   s.html = h;
   return s;
 }

@@ -13,7 +13,7 @@
 #include "experimenter/campaign_export.h"
 #include "experimenter/report.h"
 #include "experimenter/report_html.h"
-#include "learners/j48.h"
+#include "learners/model_file.h"
 #include "morning_support.h"
 #include "test_support.h"
 
@@ -183,10 +183,27 @@ TEST_CASE("model sections render as soon as model versions and files exist", "[r
                                *row[col("outcome")] == "Success" ? 0.0 : 1.0};
       data.add_row(values);
     }
-    const auto tree = autoexp::learners::J48::train(data);
-    std::ofstream(models / "expectation-pick-up.json") << tree.to_json().dump();
-    std::ofstream(models / "mmvg-pick-up.json")
-        << R"({"object": "Plate", "clusters": [{"mean": [-0.6, 0.0, 0.0], "covariance": [[0.01, 0, 0], [0, 0.02, 0], [0, 0, 0.1]]}, {"mean": [-0.3, 0.5, 0.0], "covariance": [[0.01, 0.004, 0], [0.004, 0.01, 0], [0, 0, 0.1]]}]})";
+    autoexp::learners::save_model((models / "expectation-pick-up.json").string(),
+                                  autoexp::learners::J48::train(data));
+    // An MMVG over the relative base poses (x, y, yaw) of successful grasps, per object.
+    std::vector<std::string> objects;
+    std::vector<std::vector<double>> rows;
+    for (const auto& row : t.rows) {
+      if (*row[col("outcome")] != "Success") continue;
+      const std::string object = *row[col("object_type")];
+      auto it = std::find(objects.begin(), objects.end(), object);
+      if (it == objects.end()) it = objects.insert(objects.end(), object);
+      rows.push_back({std::stod(*row[col("base_pose_relative_x")]),
+                      std::stod(*row[col("base_pose_relative_y")]),
+                      std::stod(*row[col("base_pose_relative_yaw")]),
+                      static_cast<double>(it - objects.begin())});
+    }
+    using autoexp::learners::MmvgDimension;
+    autoexp::learners::save_model(
+        (models / "costmap-pick-up.json").string(),
+        autoexp::learners::Mmvg::fit(rows, {MmvgDimension::linear("x"), MmvgDimension::linear("y"),
+                                            MmvgDimension::angle("yaw", false),
+                                            MmvgDimension::nominal("object_type", objects)}));
   }
   sqlite3* db = nullptr;
   REQUIRE(sqlite3_open(archive.c_str(), &db) == SQLITE_OK);
@@ -210,7 +227,7 @@ TEST_CASE("model sections render as soon as model versions and files exist", "[r
   CHECK(html.find("Only one batch so far") == std::string::npos);
   CHECK(html.find("(control episodes)") != std::string::npos);
   CHECK(html.find("J48 pruned tree") != std::string::npos);
-  CHECK(html.find("MMVG costmap v1: mmvg-pick-up.json") != std::string::npos);
+  CHECK(html.find("MMVG v1: costmap-pick-up.json (object_type=Plate)") != std::string::npos);
   CHECK(html.find("No MMVG costmaps") == std::string::npos);
   for (const auto& b : svg_bodies(html)) CHECK(draws_something(b));
 }
