@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <memory>
 
 #include "experimenter/episode_runner.h"
@@ -32,6 +33,35 @@ fs::path fresh_directory(const ReplayOptions& options, std::int64_t episode_id) 
   if (fs::exists(dir) && !fs::is_empty(dir, ec))
     throw AskError(dir.string() + ": replay directory is not empty (give a new --out)");
   return dir;
+}
+
+// Sets one environment variable for its lifetime and restores the earlier value after.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const std::string& value) : name_(name) {
+    if (const char* old = std::getenv(name)) old_ = old;
+    ::setenv(name, value.c_str(), 1);
+  }
+  ~ScopedEnv() {
+    if (old_)
+      ::setenv(name_, old_->c_str(), 1);
+    else
+      ::unsetenv(name_);
+  }
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  const char* name_;
+  std::optional<std::string> old_;
+};
+
+std::int64_t count_png(const fs::path& dir) {
+  std::int64_t n = 0;
+  std::error_code ec;
+  for (const auto& entry : fs::recursive_directory_iterator(dir, ec))
+    if (entry.is_regular_file(ec) && entry.path().extension() == ".png") ++n;
+  return n;
 }
 
 }  // namespace
@@ -80,7 +110,19 @@ ReplayResult replay_episode(const AskArchive& archive, std::int64_t episode_id,
   request.grace_period_s = options.grace_period_s;
   request.cleaner_timeout_s = experiment.campaign.cleaner_timeout_s;
   request.tail_lines = experiment.campaign.output_tail_lines;
+  std::optional<ScopedEnv> frames_env;
+  if (!options.frames.empty()) {
+    std::error_code ec;
+    if (fs::exists(options.frames) && !fs::is_empty(options.frames, ec))
+      throw AskError(options.frames.string() + ": frames directory is not empty");
+    fs::create_directories(options.frames, ec);
+    if (ec) throw AskError(options.frames.string() + ": cannot create: " + ec.message());
+    result.frames_dir = fs::absolute(options.frames);
+    frames_env.emplace("AUTOEXP_FRAMES_DIR", result.frames_dir.string());
+  }
   const EpisodeResult run = run_episode(request);
+  frames_env.reset();
+  if (!result.frames_dir.empty()) result.frame_count = count_png(result.frames_dir);
   result.run_status = to_string(run.status);
   result.contexts = static_cast<std::int64_t>(archived.contexts.size());
 
@@ -148,6 +190,10 @@ nlohmann::json replay_to_json(const ReplayResult& r) {
                       {"run_status", r.run_status},
                       {"tasks", r.contexts},
                       {"episode_dir", r.episode_dir.string()}};
+  if (!r.frames_dir.empty()) {
+    j["frames_dir"] = r.frames_dir.string();
+    j["frames"] = r.frame_count;
+  }
   if (r.divergence)
     j["divergence"] = {{"path", r.divergence->path},
                        {"field", r.divergence->field},

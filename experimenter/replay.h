@@ -1,9 +1,9 @@
 // `autoexp replay`: re-runs an archived episode with its stored seed, variance, model
-// version (AUTOEXP_MODELS = that version's directory in model_versions) and the campaign's own experiment description (workers, checklists), then compares
-// the new memory with the archived one field by field (simulated times, parameters,
-// failures, objects, transforms, metadata; wall-clock times are ignored) and reports the
-// first divergence. `--sample K` does this for K randomly chosen episodes: the determinism
-// audit.
+// version (AUTOEXP_MODELS = that version's directory in model_versions) and the campaign's own
+// experiment description (workers, checklists), then compares the new memory with the archived one
+// field by field (simulated times, parameters, failures, objects, transforms, metadata; wall-clock
+// times are ignored) and reports the first divergence. `--sample K` does this for K randomly chosen
+// episodes: the determinism audit.
 #pragma once
 
 #include <cstdint>
@@ -47,6 +47,12 @@ struct ReplayOptions {
   /// Prepended to the workers' PATH (autoexp's own bin dir, as `autoexp run` does).
   std::vector<std::string> extra_path;
   double grace_period_s = 5;
+  /// `--frames DIR`: created (must be absent or empty) and given to the workers as
+  /// AUTOEXP_FRAMES_DIR, where a worker that renders (head or free camera, offscreen) writes
+  /// PNG frames of the replay for a person to watch. Empty: the variable is not set. The
+  /// variable goes through this process's environment, so replays with frames must not run
+  /// concurrently in one process.
+  std::filesystem::path frames;
 };
 
 /// The result of replaying one episode.
@@ -57,6 +63,8 @@ struct ReplayResult {
   std::optional<Divergence> divergence;
   std::filesystem::path episode_dir;  ///< where the replay ran (episode.db, logs)
   std::int64_t contexts = 0;          ///< contexts compared
+  std::filesystem::path frames_dir;   ///< ReplayOptions::frames (empty: none asked for)
+  std::int64_t frame_count = 0;       ///< *.png files the workers wrote there
 };
 
 /// Replays episode `episode_id` (episodes.id) of `archive`. AskError when the episode has
@@ -76,8 +84,8 @@ std::string format_replay(const ReplayResult& result);
 /// The result as JSON.
 nlohmann::json replay_to_json(const ReplayResult& result);
 
-/// Registers `autoexp replay --archive A (--episode ID | --sample K) [--out DIR] [--json]`;
-/// exits 1 when an episode differs.
+/// Registers `autoexp replay --archive A (--episode ID | --sample K) [--out DIR]
+/// [--frames DIR] [--json]`; exits 1 when an episode differs.
 void add_replay_command(CLI::App& app);
 
 }  // namespace autoexp::experimenter

@@ -25,7 +25,7 @@ std::string own_bin_dir() {
 
 void add_replay_command(CLI::App& app) {
   struct Args {
-    std::string archive, out, seed = "1";
+    std::string archive, out, frames, seed = "1";
     std::int64_t episode = 0, campaign = 0;
     int sample = 0, jobs = 1;
     bool json = false, keep = false;
@@ -41,8 +41,12 @@ void add_replay_command(CLI::App& app) {
   episode->excludes(sample);
   cmd->add_option("--campaign", a->campaign, "--sample: campaign id (default: the latest)");
   cmd->add_option("--seed", a->seed, "--sample: seed of the random choice (default 1)");
-  cmd->add_option("--jobs", a->jobs, "--sample: replays at once (default 1)")
-      ->check(CLI::PositiveNumber);
+  auto* jobs = cmd->add_option("--jobs", a->jobs, "--sample: replays at once (default 1)")
+                   ->check(CLI::PositiveNumber);
+  cmd->add_option("--frames", a->frames,
+                  "Directory for PNG frames of the replay (--sample: one sub-directory per "
+                  "episode); the workers get it as AUTOEXP_FRAMES_DIR and render into it")
+      ->excludes(jobs);
   cmd->add_option("--out", a->out,
                   "Directory for the replay (--sample: one sub-directory per episode; default: "
                   "a temporary directory, removed after identical replays)");
@@ -85,6 +89,11 @@ void add_replay_command(CLI::App& app) {
             o.out = ids.size() == 1 && episode->count()
                         ? std::filesystem::path(a->out)
                         : std::filesystem::path(a->out) / ("episode-" + std::to_string(ids[i]));
+          if (!a->frames.empty())
+            o.frames =
+                ids.size() == 1 && episode->count()
+                    ? std::filesystem::path(a->frames)
+                    : std::filesystem::path(a->frames) / ("episode-" + std::to_string(ids[i]));
           try {
             results[i] = replay_episode(mine, ids[i], o);
           } catch (...) {
@@ -101,6 +110,12 @@ void add_replay_command(CLI::App& app) {
             std::printf("%s\n", format_replay(results[i]).c_str());
             if (!results[i].identical)
               std::printf("  replay kept in %s\n", results[i].episode_dir.c_str());
+            if (!results[i].frames_dir.empty())
+              std::printf(
+                  "  frames: %lld PNG files in %s%s\n",
+                  static_cast<long long>(results[i].frame_count), results[i].frames_dir.c_str(),
+                  results[i].frame_count == 0 ? " (the workers do not honour AUTOEXP_FRAMES_DIR)"
+                                              : "");
             std::fflush(stdout);
           }
         }

@@ -10,7 +10,7 @@ add_executable(em_worker em_worker.cpp)
 target_link_libraries(em_worker PRIVATE autoexp::recorder)
 # The deterministic table-setting-like worker of the report/ask/replay/export tests.
 add_executable(morning_worker morning_worker.cpp)
-target_link_libraries(morning_worker PRIVATE autoexp::recorder autoexp::learners)
+target_link_libraries(morning_worker PRIVATE autoexp::recorder autoexp::learners PNG::PNG)
 # The kill/resume tests run the real `autoexp` program.
 add_dependencies(experimenter_test autoexp em_worker morning_worker)
 

@@ -5,7 +5,10 @@
 // travel paths) and records it through the recorder into $AUTOEXP_EPISODE_DIR/episode.db.
 // There is no physics: success depends on the sampled parameters by fixed rules, so the
 // archive has structure to find (where to stand, which objects are hard, where things are).
-// AUTOEXP_TEST_PERTURB=1 changes one RTP, to give replay tests a real divergence.
+// AUTOEXP_TEST_PERTURB=1 changes one RTP, to give replay tests a real divergence. When
+// AUTOEXP_FRAMES_DIR is set (`autoexp replay --frames`), every base movement ends with a
+// top-down free-camera PNG frame there (places, the base's trail, the base and its heading);
+// the frames never change what is recorded.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -13,6 +16,8 @@
 #include <cstdlib>
 #include <string>
 #include <vector>
+
+#include <png.h>
 
 #include <nlohmann/json.hpp>
 
@@ -66,6 +71,52 @@ Pose yaw_pose(const std::string& frame, double x, double y, double yaw) {
   return Pose{frame, x, y, 0, 0, 0, std::sin(yaw / 2), std::cos(yaw / 2)};
 }
 
+// Top-down frames of the kitchen (180 x 180 px, 40 px/m, map x right, y up from (-0.5, -0.5)
+// m) written to AUTOEXP_FRAMES_DIR as frame-00001.png, frame-00002.png, ...
+class FrameWriter {
+ public:
+  explicit FrameWriter(const char* dir) : dir_(dir ? dir : "") {}
+  bool enabled() const { return !dir_.empty(); }
+  void trail(double x, double y) {
+    if (enabled()) trail_.push_back({x, y});
+  }
+  void write(double x, double y, double yaw) {
+    if (!enabled()) return;
+    std::vector<unsigned char> rgb(kSize * kSize * 3, 245);
+    auto dot = [&](double mx, double my, int radius, unsigned char r, unsigned char g,
+                   unsigned char b) {
+      const int cx = static_cast<int>((mx + 0.5) * 40),
+                cy = kSize - static_cast<int>((my + 0.5) * 40);
+      for (int py = cy - radius; py <= cy + radius; ++py)
+        for (int px = cx - radius; px <= cx + radius; ++px) {
+          if (px < 0 || py < 0 || px >= kSize || py >= kSize) continue;
+          unsigned char* p = &rgb[static_cast<std::size_t>((py * kSize + px) * 3)];
+          p[0] = r, p[1] = g, p[2] = b;
+        }
+    };
+    for (const auto& place : kLocations) dot(place.x, place.y, 6, 170, 170, 170);
+    dot(kTable.x, kTable.y, 10, 190, 150, 110);
+    for (const auto& [tx, ty] : trail_) dot(tx, ty, 0, 40, 70, 160);
+    for (int i = 1; i <= 6; ++i)
+      dot(x + 0.04 * i * std::cos(yaw), y + 0.04 * i * std::sin(yaw), 1, 20, 20, 20);
+    dot(x, y, 4, 210, 40, 40);
+    png_image image{};
+    image.version = PNG_IMAGE_VERSION;
+    image.width = image.height = kSize;
+    image.format = PNG_FORMAT_RGB;
+    char name[32];
+    std::snprintf(name, sizeof name, "/frame-%05d.png", ++count_);
+    if (!png_image_write_to_file(&image, (dir_ + name).c_str(), 0, rgb.data(), 0, nullptr))
+      std::fprintf(stderr, "worker: cannot write frame %s: %s\n", name, image.message);
+  }
+
+ private:
+  static constexpr int kSize = 180;
+  std::string dir_;
+  std::vector<std::pair<double, double>> trail_;
+  int count_ = 0;
+};
+
 class Episode {
  public:
   Episode(Recorder& recorder, double& clock, Rng& rng) : rec_(recorder), t_(clock), rng_(rng) {}
@@ -83,7 +134,9 @@ class Episode {
       t_ += dist / steps / 0.5;
       rec_.record_transform("base_footprint",
                             yaw_pose("map", bx_ + dx * i / steps, by_ + dy * i / steps, yaw));
+      frames_.trail(bx_ + dx * i / steps, by_ + dy * i / steps);
     }
+    frames_.write(x, y, yaw);
     bx_ = x;
     by_ = y;
     if (may_fail && rng_.bernoulli(0.06))
@@ -204,6 +257,7 @@ class Episode {
   Rng& rng_;
   double bx_ = 0, by_ = 0;
   std::vector<autoexp::recorder::FailureId> failures_;
+  FrameWriter frames_{std::getenv("AUTOEXP_FRAMES_DIR")};
 };
 
 }  // namespace

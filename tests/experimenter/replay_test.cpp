@@ -2,7 +2,9 @@
 // changed, the first divergence when the worker behaves differently.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdlib>
+#include <fstream>
 
 #include "autoexp/build_info.h"
 #include "experimenter/replay.h"
@@ -83,4 +85,39 @@ TEST_CASE("replay --sample 10 is the determinism audit", "[replay]") {
                                     morning_archive().string(), "--episode", "4242"});
   CHECK(missing.exit_code == 2);
   CHECK(missing.err.find("no episode 4242") != std::string::npos);
+}
+
+TEST_CASE("replay --frames gives the workers AUTOEXP_FRAMES_DIR and counts their PNGs",
+          "[replay]") {
+  const AskArchive a(morning_archive());
+  const auto id = sample_episodes(a, std::nullopt, 1, 5).at(0);
+  const auto memory = autoexp::recorder::load_episode(a.db(), *a.episode(id).em_episode_id);
+  const auto moves = std::count_if(memory.contexts.begin(), memory.contexts.end(),
+                                   [](const auto& c) { return c.task_type == "navigate"; });
+  REQUIRE(moves > 0);
+  ReplayOptions o = options("replay-frames");
+  o.frames = scratch_dir("replay-frames") / "frames";
+  const ReplayResult r = replay_episode(a, id, o);
+  INFO(format_replay(r));
+  CHECK(r.identical);  // rendering changes nothing recorded
+  CHECK(r.frames_dir == std::filesystem::absolute(o.frames));
+  CHECK(r.frame_count == moves);  // the test worker renders one frame per base movement
+  std::ifstream first(o.frames / "frame-00001.png", std::ios::binary);
+  char signature[8] = {};
+  first.read(signature, 8);
+  CHECK(std::string(signature + 1, 3) == "PNG");
+  CHECK(std::getenv("AUTOEXP_FRAMES_DIR") == nullptr);  // restored after the replay
+  CHECK(replay_to_json(r).at("frames") == moves);
+
+  // A frames directory that holds something is refused before anything runs.
+  ReplayOptions again = options("replay-frames-again");
+  again.frames = o.frames;
+  CHECK_THROWS_WITH(replay_episode(a, id, again), Catch::Contains("frames directory is not empty"));
+
+  const auto cli = run_program({autoexp_binary().string(), "replay", "--archive",
+                                morning_archive().string(), "--episode", std::to_string(id),
+                                "--frames", (scratch_dir("replay-frames-cli") / "f").string()});
+  INFO(cli.out << cli.err);
+  CHECK(cli.exit_code == 0);
+  CHECK(cli.out.find("frames: " + std::to_string(moves) + " PNG files in ") != std::string::npos);
 }
