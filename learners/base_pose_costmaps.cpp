@@ -64,10 +64,13 @@ std::map<std::string, std::vector<std::vector<double>>> base_pose_rows(
     };
     const auto d = value(options.distance_parameter);
     const auto a = value(options.angle_parameter);
-    const auto y = value(options.yaw_parameter);
+    const bool with_yaw = !options.yaw_parameter.empty();
+    const auto y = with_yaw ? value(options.yaw_parameter) : std::optional<double>(0.0);
     if (!d || !a || !y) continue;
-    rows[costmap_key(type, "")].push_back({*d, *a, *y});
-    if (!location.empty()) rows[costmap_key(type, location)].push_back({*d, *a, *y});
+    std::vector<double> row = {*d, *a};
+    if (with_yaw) row.push_back(*y);
+    rows[costmap_key(type, "")].push_back(row);
+    if (!location.empty()) rows[costmap_key(type, location)].push_back(row);
   }
   return rows;
 }
@@ -79,13 +82,13 @@ BasePoseCostmaps learn_base_pose_costmaps(const ExperienceSet& set, const Costma
     out.counts[key] = rows.size();
     if (rows.size() < options.min_points) continue;
     const auto at = key.find('@');
+    std::vector<MmvgDimension> dims = {MmvgDimension::linear(options.distance_parameter),
+                                       MmvgDimension::angle(options.angle_parameter, false)};
+    if (!options.yaw_parameter.empty()) {
+      dims.push_back(MmvgDimension::angle(options.yaw_parameter, false));
+    }
     BasePoseCostmap c{key.substr(0, at), at == std::string::npos ? "" : key.substr(at + 1),
-                      rows.size(),
-                      Mmvg::fit(rows,
-                                {MmvgDimension::linear(options.distance_parameter),
-                                 MmvgDimension::angle(options.angle_parameter, false),
-                                 MmvgDimension::angle(options.yaw_parameter, false)},
-                                options.mmvg)};
+                      rows.size(), Mmvg::fit(rows, std::move(dims), options.mmvg)};
     out.costmaps.emplace(key, std::move(c));
   }
   return out;

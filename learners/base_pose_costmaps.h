@@ -27,7 +27,7 @@ struct CostmapOptions {
   std::string location_parameter = "location";
   std::string distance_parameter = "robot-object-distance";  ///< metres
   std::string angle_parameter = "robot-object-angle";        ///< radians
-  std::string yaw_parameter = "base-yaw-offset";             ///< radians
+  std::string yaw_parameter = "base-yaw-offset";             ///< radians; "" = 2-D costmaps
   std::size_t min_points = 5;  ///< fewer successful grasps give no costmap
   MmvgOptions mmvg;
 };
@@ -37,7 +37,7 @@ struct BasePoseCostmap {
   std::string object_type;
   std::string location;  ///< "" = every location
   std::size_t points = 0;
-  Mmvg model;  ///< dimensions: distance (linear), angle (angle), yaw offset (angle)
+  Mmvg model;  ///< dimensions: distance (linear), angle (angle)[, yaw offset (angle)]
 };
 
 /// Every (object type, location) pair's successful grasp poses, and the fitted costmaps.

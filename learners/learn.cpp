@@ -123,7 +123,7 @@ std::string learn_report(const nlohmann::json& manifest, const std::string& out)
   for (const auto& [type, e] : manifest.at("expectation").items()) {
     const auto& acc = e.at("outcome_accuracy");
     text +=
-        fmt::format("  {:<28} n={:<6} J48 cv accuracy {} (baseline {:.1f}%)\n", type,
+        fmt::format("  {:<40} n={:<6} J48 cv accuracy {} (baseline {:.1f}%)\n", type,
                     e.at("instances").get<long>(),
                     acc.is_number() ? fmt::format("{:.1f}%", acc.get<double>()) : std::string("-"),
                     e.at("outcome_baseline").get<double>());
