@@ -148,8 +148,9 @@ nlohmann::json expectation_summary(const std::map<std::string, TaskTypeModel>& m
 }
 
 void write_expectation_models(ModelDirectoryWriter& out, const GeneralizedTaskTree& tree,
-                              const std::map<std::string, TaskTypeModel>& models) {
-  out.write_json("expectation/task_tree.json", tree.to_json());
+                              const std::map<std::string, TaskTypeModel>& models,
+                              std::size_t max_individuals) {
+  out.write_json("expectation/task_tree.json", tree.to_json(max_individuals));
   nlohmann::json types = nlohmann::json::array();
   for (const auto& [type, m] : models) {
     const std::string slug = file_slug(type);

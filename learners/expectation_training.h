@@ -39,11 +39,12 @@ Dataset task_type_dataset(const GeneralizedTaskTree& tree, const std::string& ta
 std::map<std::string, TaskTypeModel> train_expectation_models(
     const GeneralizedTaskTree& tree, const ExpectationTrainingOptions& options = {});
 
-/// Writes DIR/expectation/task_tree.json, DIR/expectation/models.json (index, accuracies,
-/// attribute ranges) and per task type TYPE.outcome.json/.txt (J48 model file and Weka's
-/// text) and TYPE.duration.json/.txt (REPTree).
+/// Writes DIR/expectation/task_tree.json (at most `max_individuals` per node),
+/// DIR/expectation/models.json (index, accuracies, attribute ranges) and per task type
+/// TYPE.outcome.json/.txt (J48 model file and Weka's text) and TYPE.duration.json/.txt (REPTree).
 void write_expectation_models(ModelDirectoryWriter& out, const GeneralizedTaskTree& tree,
-                              const std::map<std::string, TaskTypeModel>& models);
+                              const std::map<std::string, TaskTypeModel>& models,
+                              std::size_t max_individuals = PredictOptions{}.max_individuals);
 
 /// Per task type: instances, cross-validated accuracy and baseline, duration correlation
 /// and error (for the manifest).

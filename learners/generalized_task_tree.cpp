@@ -108,7 +108,7 @@ void finish_tree(GttNode& node, std::map<const GttNode*, Tally>& tallies) {
   }
 }
 
-nlohmann::json node_json(const GttNode& n) {
+nlohmann::json node_json(const GttNode& n, std::size_t limit) {
   nlohmann::json j;
   j["task"] = n.path.empty() ? kGeneralizedRoot : n.task_type;
   j["instances"] = n.instances;
@@ -124,7 +124,10 @@ nlohmann::json node_json(const GttNode& n) {
   j["escalation"] = n.escalation;
   j["columns"] = n.columns;
   nlohmann::json rows = nlohmann::json::array();
-  for (const auto& ind : n.individuals) {
+  const std::size_t total = n.individuals.size();
+  const std::size_t kept = limit == 0 || total <= limit ? total : limit;
+  for (std::size_t k = 0; k < kept; ++k) {
+    const Individual& ind = n.individuals[kept == total ? k : k * total / kept];
     nlohmann::json r = nlohmann::json::array(
         {ind.episode, ind.context, ind.outcome,
          ind.duration ? nlohmann::json(*ind.duration) : nlohmann::json(nullptr)});
@@ -133,7 +136,7 @@ nlohmann::json node_json(const GttNode& n) {
   }
   j["individuals"] = std::move(rows);
   nlohmann::json children = nlohmann::json::array();
-  for (const auto& [type, c] : n.children) children.push_back(node_json(*c));
+  for (const auto& [type, c] : n.children) children.push_back(node_json(*c, limit));
   j["children"] = std::move(children);
   return j;
 }
@@ -344,8 +347,8 @@ std::vector<std::string> GeneralizedTaskTree::task_types() const {
   return {types.begin(), types.end()};
 }
 
-nlohmann::json GeneralizedTaskTree::to_json() const {
-  return {{"format", kFormat}, {"version", kVersion}, {"root", node_json(*root_)}};
+nlohmann::json GeneralizedTaskTree::to_json(std::size_t max_individuals) const {
+  return {{"format", kFormat}, {"version", kVersion}, {"root", node_json(*root_, max_individuals)}};
 }
 
 GeneralizedTaskTree GeneralizedTaskTree::from_json(const nlohmann::json& json) {

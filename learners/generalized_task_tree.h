@@ -91,8 +91,10 @@ class GeneralizedTaskTree {
   /// Every task type in the tree, sorted.
   std::vector<std::string> task_types() const;
 
-  /// The tree as JSON ({"format": "autoexp-task-tree", "version": 1, "root": ...}).
-  nlohmann::json to_json() const;
+  /// The tree as JSON ({"format": "autoexp-task-tree", "version": 1, "root": ...}); with
+  /// `max_individuals` > 0 each node keeps an evenly spaced subset of that many individuals
+  /// (the ones ExpectationModel::predict uses with the same limit), its counts stay whole.
+  nlohmann::json to_json(std::size_t max_individuals = 0) const;
   /// Reads to_json's output; throws std::invalid_argument naming the bad field.
   static GeneralizedTaskTree from_json(const nlohmann::json& json);
 

@@ -10,6 +10,7 @@
 #include "learners/experience_source.h"
 #include "learners/generalized_task_tree.h"
 #include "learners/inverted_tree.h"
+#include "learners/model_version.h"
 #include "tests/learners/experience/experience_archives.h"
 
 using namespace autoexp::learners;
@@ -169,4 +170,24 @@ TEST_CASE("choose rejects parametrizations predicted to fail beyond tolerance") 
   request.generators = {any_of("obj-dist", {4.5})};
   request.tolerances = {{"ManipulationFailure", 1.0}};
   CHECK(choose(node_predictor(m, grasp), request, rng).satisfied);
+}
+
+TEST_CASE("a stored expectation model predicts as the one it was built from") {
+  const ExpectationModel& m = fetch_model();
+  test::ScratchDir dir;
+  {
+    ModelDirectoryWriter out(dir / "v");
+    write_expectation_models(out, m.tree(), m.models());
+    out.finish({});
+  }
+  const ExpectationModel loaded = ExpectationModel::load(ModelDirectory::open(dir / "v"));
+  // 300 fetches, at most 200 individuals kept per node: the same ones predict() uses.
+  CHECK(loaded.tree().root().child("Fetch")->individuals.size() == 200);
+  CHECK(loaded.tree().root().child("Fetch")->instances == 300);
+  for (const auto& p : {at(3, 3, 2), at(3, 3, 4.5), at(9, 3, 2), at(3, 6, 2)}) {
+    const auto a = m.predict(*m.tree().root().child("Fetch"), p);
+    const auto b = loaded.predict(*loaded.tree().root().child("Fetch"), p);
+    REQUIRE(a.probabilities.size() == b.probabilities.size());
+    for (const auto& [o, q] : a.probabilities) CHECK(b.probability(o) == Approx(q));
+  }
 }
