@@ -7,3 +7,6 @@ target_link_libraries(autoexp_learners PUBLIC autoexp::build_info)
 target_link_libraries(autoexp_learners PUBLIC autoexp::recorder Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt CLI11::CLI11 Threads::Threads)
 # The experience models (model_version.cpp) check their files with SHA-256.
 target_link_libraries(autoexp_learners PRIVATE OpenSSL::Crypto)
+# The platform's primitive PDDL actions (learners/pddl_domain.cpp).
+autoexp_embed_text(autoexp_learners ${CMAKE_CURRENT_SOURCE_DIR}/pddl_primitives.json
+                   autoexp::learners::internal kPddlPrimitives)

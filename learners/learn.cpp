@@ -7,6 +7,7 @@
 #include "learners/failure_strategies.h"
 #include "learners/generalized_task_tree.h"
 #include "learners/model_version.h"
+#include "learners/pddl_domain.h"
 #include "learners/prototypical_experience.h"
 
 namespace autoexp::learners {
@@ -75,6 +76,12 @@ nlohmann::json learn_models(const LearnOptions& options) {
   const PrototypicalExperience pe = PrototypicalExperience::build(set);
   out.write_json("prototypical_experience.json", pe.to_json());
 
+  // PDDL actions constructed from the primitives along the task tree.
+  const PddlDomain domain = learn_pddl_domain(tree, PddlPrimitives::builtin());
+  out.write_text("domain.pddl", domain.to_pddl());
+  std::int64_t constructed = 0;
+  for (const auto& a : domain.actions) constructed += a.primitive ? 0 : 1;
+
   // The manifest, last.
   nlohmann::json sources = nlohmann::json::array();
   std::int64_t control = 0;
@@ -105,7 +112,9 @@ nlohmann::json learn_models(const LearnOptions& options) {
                                {"costmaps", costmaps.costmaps.size()},
                                {"strategy_keys", strategies.size()},
                                {"pe_optional_nodes", pe.optional_count()},
-                               {"pe_paths", pe.paths().size()}}},
+                               {"pe_paths", pe.paths().size()},
+                               {"pddl_actions", domain.actions.size()},
+                               {"pddl_constructed_actions", constructed}}},
                              {"expectation", expectation_summary(models)}};
   out.finish(manifest);
   return ModelDirectory::open(options.out).manifest();
