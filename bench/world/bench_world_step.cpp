@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 
 #include "scenario/knowledge/knowledge.h"
@@ -18,7 +19,8 @@ using namespace autoexp::scenario;
 namespace {
 
 struct Result {
-  double steps_per_second = 0;
+  double steps_per_second = 0;      // wall clock
+  double steps_per_cpu_second = 0;  // this process's CPU time (less sensitive to other load)
   double mean_contacts = 0;
   double mean_sleeping = 0;
 };
@@ -46,6 +48,7 @@ Result run(const KnowledgeBase& kb, const SceneSpec& spec, bool sleep, int steps
   const ArmJoints park = park_pose(Arm::kLeft);
   double contacts = 0, sleeping = 0;
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   for (int i = 0; i < steps; ++i) {
     const double t = d->time;
     d->ctrl[vx] = 0.3 * std::cos(1.5 * t);
@@ -63,7 +66,8 @@ Result run(const KnowledgeBase& kb, const SceneSpec& spec, bool sleep, int steps
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return {steps / seconds, contacts / steps, sleeping / steps};
+  const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  return {steps / seconds, steps / cpu, contacts / steps, sleeping / steps};
 }
 
 /// The default scene plus `extra` more objects at usual places (a big episode).
@@ -111,9 +115,11 @@ int main(int argc, char** argv) {
     if (only >= 0 && i != only) continue;
     const Config& c = configs[i];
     const Result r = run(kb, c.spec, c.sleep, steps);
-    fmt::print("{}: {:8.0f} steps/s  ({:5.1f}x real time)  contacts {:5.1f}  asleep {:4.1f}\n",
-               c.name, r.steps_per_second, r.steps_per_second * dt, r.mean_contacts,
-               r.mean_sleeping);
+    fmt::print(
+        "{}: {:8.0f} steps/s wall ({:5.1f}x real time), {:8.0f} steps per CPU second, "
+        "contacts {:5.1f}, asleep {:4.1f}\n",
+        c.name, r.steps_per_second, r.steps_per_second * dt, r.steps_per_cpu_second,
+        r.mean_contacts, r.mean_sleeping);
   }
   return 0;
 }

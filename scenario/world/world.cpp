@@ -61,6 +61,19 @@ World::World(const KnowledgeBase& kb, SceneSpec spec, Options options)
         s.conaffinity.push_back(m->geom_conaffinity[g]);
       }
     }
+    // bounding sphere of the collision geoms in the body frame
+    Vec3 lo{1e9, 1e9, 1e9}, hi{-1e9, -1e9, -1e9};
+    for (int g : s.geoms) {
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], m->geom_pos[3 * g + k]);
+        hi[k] = std::max(hi[k], m->geom_pos[3 * g + k]);
+      }
+    }
+    for (int k = 0; k < 3; ++k) s.centre[k] = 0.5 * (lo[k] + hi[k]);
+    for (int g : s.geoms) {
+      s.radius =
+          std::max(s.radius, dist3(m->geom_pos + 3 * g, s.centre.data()) + m->geom_rbound[g]);
+    }
     state_.push_back(s);
   }
   // robot: every joint below base_link except the base's own three
@@ -160,6 +173,20 @@ void World::step(int steps) {
   }
 }
 
+void World::update_robot_sphere() {
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  robot_centre_ = {0, 0, 0};
+  for (int g : robot_geoms_) {
+    for (int k = 0; k < 3; ++k) robot_centre_[k] += d->geom_xpos[3 * g + k] / robot_geoms_.size();
+  }
+  robot_radius_ = 0;
+  for (int g : robot_geoms_) {
+    robot_radius_ = std::max(robot_radius_,
+                             dist3(d->geom_xpos + 3 * g, robot_centre_.data()) + m->geom_rbound[g]);
+  }
+}
+
 bool World::near_active_geometry(const ObjectState& o, double margin) const {
   const mjModel* m = model_.get();
   const mjData* d = data_.get();
@@ -167,9 +194,15 @@ bool World::near_active_geometry(const ObjectState& o, double margin) const {
     return dist3(d->geom_xpos + 3 * g, d->geom_xpos + 3 * h) <
            m->geom_rbound[g] + m->geom_rbound[h] + margin;
   };
-  for (int h : o.geoms) {
-    for (int g : robot_geoms_) {
-      if (near(g, h)) return true;
+  // the object's bounding sphere in the world
+  mjtNum centre[3];
+  mju_rotVecMat(centre, o.centre.data(), d->xmat + 9 * o.body);
+  mju_addTo3(centre, d->xpos + 3 * o.body);
+  if (dist3(centre, robot_centre_.data()) < robot_radius_ + o.radius + margin) {
+    for (int h : o.geoms) {
+      for (int g : robot_geoms_) {
+        if (near(g, h)) return true;
+      }
     }
   }
   // awake objects that move (falling, pushed, carried)
@@ -198,6 +231,7 @@ bool World::near_active_geometry(const ObjectState& o, double margin) const {
 
 void World::update_sleep() {
   mjData* d = data_.get();
+  update_robot_sphere();
   for (std::size_t i = 0; i < state_.size(); ++i) {
     ObjectState& o = state_[i];
     const bool held = attached_[0] == static_cast<int>(i) || attached_[1] == static_cast<int>(i);

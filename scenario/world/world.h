@@ -133,6 +133,8 @@ class World {
  private:
   struct ObjectState {
     int body = -1;
+    Vec3 centre{};  // bounding sphere of the collision geoms, in the body frame
+    double radius = 0;
     int qpos = -1, dof = -1;
     std::vector<int> geoms;  // collision geoms and their collision bits
     std::vector<int> contype, conaffinity;
@@ -144,6 +146,7 @@ class World {
   void set_initial_state();
   void check_interpenetration() const;
   void update_sleep();
+  void update_robot_sphere();
   bool near_active_geometry(const ObjectState& o, double margin) const;
   int joint_id(const std::string& joint) const;
   int site_id(const std::string& site) const;
@@ -154,8 +157,10 @@ class World {
   internal::ModelPtr model_;
   internal::DataPtr data_;
   std::vector<ObjectState> state_;
-  std::vector<int> robot_dofs_;          // torso, head, arms (gravity compensation)
-  std::vector<int> robot_geoms_;         // collision geoms of the robot
+  std::vector<int> robot_dofs_;   // torso, head, arms (gravity compensation)
+  std::vector<int> robot_geoms_;  // collision geoms of the robot
+  Vec3 robot_centre_{};           // bounding sphere of the robot's geoms (world)
+  double robot_radius_ = 0;
   std::vector<int> articulated_joints_;  // container joints (moving furniture wakes objects)
   std::array<int, 2> grasp_eq_{-1, -1};
   std::array<int, 2> attached_{-1, -1};  // object index per arm
