@@ -144,6 +144,8 @@ void World::check_interpenetration() const {
 void World::step(int steps) {
   mjModel* m = model_.get();
   mjData* d = data_.get();
+  // someone stepped (or reset) the simulation without us: frozen states are stale
+  if (d->time != last_step_time_) wake_all();
   for (int s = 0; s < steps; ++s) {
     if (options_.gravity_compensation) {
       for (int dof : robot_dofs_) d->qfrc_applied[dof] = d->qfrc_bias[dof];
@@ -171,6 +173,7 @@ void World::step(int steps) {
       }
     }
   }
+  last_step_time_ = d->time;
 }
 
 void World::update_robot_sphere() {

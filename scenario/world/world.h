@@ -72,6 +72,8 @@ class World {
   /// gravity compensation of the robot (qfrc_applied), waking objects something approaches,
   /// putting resting objects to sleep, mj_step. Between calls the model is unmodified (sleeping
   /// objects' contacts are switched off only inside the step), so copies of it are complete.
+  /// Stepping with mj_step directly is safe (objects then simply never sleep): when the time
+  /// moved since the last step(), every object is woken first.
   void step(int steps = 1);
 
   // --- objects ---
@@ -164,6 +166,7 @@ class World {
   std::vector<int> articulated_joints_;  // container joints (moving furniture wakes objects)
   std::array<int, 2> grasp_eq_{-1, -1};
   std::array<int, 2> attached_{-1, -1};  // object index per arm
+  double last_step_time_ = -1;           // d->time after the last step() (detects raw mj_step)
 };
 
 }  // namespace autoexp::scenario

@@ -211,6 +211,19 @@ TEST_CASE("world: resting objects sleep and wake when the robot comes near", "[w
   CHECK(w.asleep("milk_box_0"));                     // far away in the fridge
 }
 
+TEST_CASE("world: stepping with raw mj_step in between never teleports objects", "[world]") {
+  World w(kb(), default_scene_spec());
+  w.step(200);
+  REQUIRE(w.asleep("bowl_0"));
+  // move the bowl by hand, step MuJoCo directly, then continue with World::step
+  const int b = w.object_body("bowl_0");
+  const int q = w.model()->jnt_qposadr[w.model()->body_jntadr[b]];
+  w.data()->qpos[q] += 0.1;
+  mj_step(w.model(), w.data());
+  w.step(100);
+  CHECK(w.object_pose("bowl_0").position[0] == Approx(-0.3 + 0.1).margin(0.002));
+}
+
 TEST_CASE("world: a drawer pulled open carries its cutlery", "[world]") {
   World w(kb(), default_scene_spec());
   w.step(200);
