@@ -51,6 +51,7 @@
     <light name="lamp" pos="0.5 0 2.8" dir="0 0 -1" diffuse="0.35 0.35 0.33" castshadow="true" cutoff="80" exponent="1"/>
     <camera name="overview" pos="2.95 -0.5 3.5" xyaxes="0.174 0.985 0 -0.614 0.109 0.782" fovy="68"/>
     <camera name="top" pos="0 0 7.0" xyaxes="1 0 0 0 1 0" fovy="45"/>
+    <camera name="meal_table_view" pos="0.75 -1.7 1.95" xyaxes="0 -1 0 0.696 0 0.719" fovy="55"/>
     <!-- floor and walls (planes facing into the room): room x -3..3, y -2.5..2.5 -->
     <geom name="floor" type="plane" class="furniture" size="3 2.5 0.1" material="floor_mat" rgba="1 1 1 1"/>
     <geom name="wall_north" type="plane" class="furniture" pos="0 2.5 1.1" zaxis="0 -1 0" size="3 1.1 0.1" material="wall_mat"/>

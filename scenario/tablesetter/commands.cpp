@@ -167,7 +167,7 @@ void add_render(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("--out", args->out, "PNG file to write")->required();
-  cmd->add_option("--camera", args->camera, "overview, top or head_camera");
+  cmd->add_option("--camera", args->camera, "overview, top, meal_table_view or head_camera");
   cmd->add_option("--width", args->width, "pixels")->check(CLI::Range(16, 1280));
   cmd->add_option("--height", args->height, "pixels")->check(CLI::Range(16, 960));
   cmd->add_option("--seed", args->seed,

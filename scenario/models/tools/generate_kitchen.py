@@ -127,6 +127,7 @@ w('    <light name="ceiling_light" pos="0 0 3.2" dir="0 0 -1" directional="true"
 w('    <light name="lamp" pos="0.5 0 2.8" dir="0 0 -1" diffuse="0.35 0.35 0.33" castshadow="true" cutoff="80" exponent="1"/>')
 w('    <camera name="overview" pos="2.95 -0.5 3.5" xyaxes="0.174 0.985 0 -0.614 0.109 0.782" fovy="68"/>')
 w('    <camera name="top" pos="0 0 7.0" xyaxes="1 0 0 0 1 0" fovy="45"/>')
+w('    <camera name="meal_table_view" pos="0.75 -1.7 1.95" xyaxes="0 -1 0 0.696 0 0.719" fovy="55"/>')
 w('    <!-- floor and walls (planes facing into the room): room x -3..3, y -2.5..2.5 -->')
 w('    <geom name="floor" type="plane" class="furniture" size="3 2.5 0.1" material="floor_mat" rgba="1 1 1 1"/>')
 w('    <geom name="wall_north" type="plane" class="furniture" pos="0 2.5 1.1" zaxis="0 -1 0" size="3 1.1 0.1" material="wall_mat"/>')

@@ -2,13 +2,17 @@
 // the errors for bad input.
 #include <catch2/catch.hpp>
 
+#include <png.h>
 #include <sys/wait.h>
 
 #include <array>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
+#include <vector>
 
 #include "autoexp/build_info.h"
 
@@ -71,6 +75,20 @@ TEST_CASE("world: tablesetter render writes a PNG", "[world][cli]") {
   INFO(r.out);
   REQUIRE(r.code == 0);
   CHECK(std::filesystem::file_size(file) > 1000);
+  // read it back with libpng: the right size and a picture, not one flat colour
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  REQUIRE(png_image_begin_read_from_file(&image, file.string().c_str()) != 0);
+  image.format = PNG_FORMAT_RGB;
+  CHECK(image.width == 160);
+  CHECK(image.height == 120);
+  std::vector<unsigned char> rgb(PNG_IMAGE_SIZE(image));
+  REQUIRE(png_image_finish_read(&image, nullptr, rgb.data(), 0, nullptr) != 0);
+  std::set<std::uint32_t> colours;
+  for (std::size_t i = 0; i + 2 < rgb.size(); i += 3) {
+    colours.insert(rgb[i] << 16 | rgb[i + 1] << 8 | rgb[i + 2]);
+  }
+  CHECK(colours.size() > 200);
 }
 
 TEST_CASE("world: tablesetter rejects bad input with exit code 2", "[world][cli]") {
