@@ -167,7 +167,10 @@ void add_render(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("--out", args->out, "PNG file to write")->required();
-  cmd->add_option("--camera", args->camera, "overview, top, meal_table_view or head_camera");
+  CLI::Option* camera = cmd->add_option(
+      "--camera", args->camera,
+      "overview, top, meal_table_view or head_camera (default: overview; with --set-table at the "
+      "meal table: meal_table_view)");
   cmd->add_option("--width", args->width, "pixels")->check(CLI::Range(16, 1280));
   cmd->add_option("--height", args->height, "pixels")->check(CLI::Range(16, 960));
   cmd->add_option("--seed", args->seed,
@@ -180,9 +183,10 @@ void add_render(CLI::App& app) {
   cmd->add_flag("--set-table", args->set_table,
                 "show the goal: the episode's tableware at its places on the table");
   cmd->add_option("--knowledge", args->knowledge, "knowledge directory");
-  cmd->callback([args] {
+  cmd->callback([args, camera] {
     const KnowledgeBase kb = load_knowledge(args->knowledge);
     SceneSpec spec = default_scene_spec();
+    std::string table;  // the table being set (with --set-table)
     if (args->seed || !args->variance.empty()) {
       nlohmann::json variance = nlohmann::json::object();
       if (!args->variance.empty()) {
@@ -196,6 +200,7 @@ void add_render(CLI::App& app) {
         const KitchenLayout layout(kb);
         const EpisodeSetup e = sample_episode(kb, layout, variance, args->seed.value_or(0));
         spec = args->set_table ? goal_scene(kb, layout, e.tasks) : e.scene;
+        table = e.problem.table;
       } catch (const ProblemError& e) {
         fail(e.what());
       }
@@ -203,6 +208,11 @@ void add_render(CLI::App& app) {
       const KitchenLayout layout(kb);
       const Problem both{{"mary", "tim"}, "sunday", "breakfast", kb.sampler_rules().table};
       spec = goal_scene(kb, layout, tasks_for(kb, both));
+      table = both.table;
+    }
+    // the overview camera shows the meal table only at its edge: look at a set table directly
+    if (args->set_table && camera->count() == 0 && table == "meal_table") {
+      args->camera = "meal_table_view";
     }
     try {
       World world(kb, spec);

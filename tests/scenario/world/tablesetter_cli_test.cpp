@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -89,6 +91,24 @@ TEST_CASE("world: tablesetter render writes a PNG", "[world][cli]") {
     colours.insert(rgb[i] << 16 | rgb[i + 1] << 8 | rgb[i + 2]);
   }
   CHECK(colours.size() > 200);
+}
+
+TEST_CASE("world: tablesetter render --set-table looks at the meal table", "[world][cli]") {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto by_default = dir / "autoexp_world_set_table_default.png";
+  const auto table_view = dir / "autoexp_world_set_table_view.png";
+  const auto overview = dir / "autoexp_world_set_table_overview.png";
+  const std::string size = " --width 64 --height 48 --no-shadows --set-table";
+  REQUIRE(tablesetter("render --out " + by_default.string() + size).code == 0);
+  REQUIRE(tablesetter("render --out " + table_view.string() + size + " --camera meal_table_view")
+              .code == 0);
+  REQUIRE(tablesetter("render --out " + overview.string() + size + " --camera overview").code == 0);
+  const auto bytes = [](const std::filesystem::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  CHECK(bytes(by_default) == bytes(table_view));
+  CHECK(bytes(by_default) != bytes(overview));
 }
 
 TEST_CASE("world: tablesetter rejects bad input with exit code 2", "[world][cli]") {
