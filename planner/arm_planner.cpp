@@ -79,6 +79,8 @@ ArmPlanResult ArmPlanner::plan_to_joints(int arm, const Eigen::VectorXd& start,
   const auto n = static_cast<unsigned>(a.joints.size());
   PlanningScene::StateScope state_scope(scene_);
   PaddingScope padding_scope(scene_);
+  scene_.forward();
+  auto focus = scene_.focus_arm(arm);
 
   // Start and goal must be valid; a start that only violates the padding (just grasped,
   // just put down) is planned from with the padding relaxed to zero.
@@ -198,6 +200,8 @@ ArmPlanResult ArmPlanner::plan_linear(int arm, const Eigen::VectorXd& start, con
   result.straight_line = true;
   const std::size_t checks_before = scene_.check_count();
   PlanningScene::StateScope state_scope(scene_);
+  scene_.forward();
+  auto focus = scene_.focus_arm(arm);
   const Pose from = ik_.forward(arm, start);
   const double distance = (tcp_goal.translation() - from.translation()).norm();
   const double angle = Eigen::AngleAxisd(tcp_goal.linear() * from.linear().transpose()).angle();
@@ -241,6 +245,8 @@ ArmPlanResult ArmPlanner::plan_linear(int arm, const Eigen::VectorXd& start, con
 
 int ArmPlanner::first_invalid_segment(const JointPath& path, double step) {
   PlanningScene::StateScope state_scope(scene_);
+  scene_.forward();
+  auto focus = scene_.focus_arm(path.arm);
   for (std::size_t i = 0; i + 1 < path.waypoints.size(); ++i) {
     const Eigen::VectorXd& a = path.waypoints[i];
     const Eigen::VectorXd& b = path.waypoints[i + 1];

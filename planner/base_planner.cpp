@@ -62,6 +62,7 @@ BasePlanner::BasePlanner(PlanningScene& scene) : scene_(scene) {
 
 bool BasePlanner::blocked(const BasePose& pose, double padding) {
   PlanningScene::StateScope state_scope(scene_);
+  auto focus = scene_.focus_robot();
   const double saved = scene_.set_padding(padding);
   scene_.set_base(pose);
   const bool hit = scene_.in_collision();
@@ -74,6 +75,7 @@ BasePlanResult BasePlanner::plan(const BasePose& start, const BasePose& goal,
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   BasePlanResult result;
   PlanningScene::StateScope state_scope(scene_);
+  auto focus = scene_.focus_robot();
   const std::size_t checks_before = scene_.check_count();
   const double saved_padding = scene_.set_padding(options.padding);
   auto done = [&](MotionStatus status, std::string detail) {

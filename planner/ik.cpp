@@ -112,6 +112,8 @@ IkResult IkSolver::solve(int arm, const Pose& tcp_target, const Eigen::VectorXd&
     if (!converged) continue;
     if (options.check_collisions) {
       scene_.set_arm(arm, q);
+      scene_.forward();
+      auto focus = scene_.focus_arm(arm);
       if (scene_.in_collision()) {
         const auto hits = scene_.collisions();
         if (!hits.empty())

@@ -3,17 +3,22 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
+
+#include "planner/internal/partial_kinematics.h"
 
 namespace autoexp::planner {
 namespace {
 
-// Collision bits in the planning copy: robot (and attached) geoms collide with the
-// environment and with each other, the environment never with itself.
-constexpr int kRobotContype = 1 | 4;
-constexpr int kRobotConaffinity = 2 | 4;
-constexpr int kEnvContype = 2;
-constexpr int kEnvConaffinity = 1;
+// Collision bits in the planning copy: bit 0 the environment, bit 1 the robot's body (base,
+// torso, head), bit 2+i arm i (with what it holds). The environment never meets itself, the
+// body never itself, an arm never its own links (its joint limits keep them apart), so such
+// pairs never reach MuJoCo's narrow phase.
+constexpr int kEnvBit = 1;
+constexpr int kBodyBit = 2;
+constexpr int arm_bit(int arm) { return 4 << arm; }
 
 }  // namespace
 
@@ -30,6 +35,14 @@ PlanningScene::PlanningScene(const mjModel* world, const RobotConfig& robot,
   attached_arm_.assign(static_cast<std::size_t>(m->nbody), -1);
   allowed_self_.assign(static_cast<std::size_t>(m->nbody * m->nbody), 0);
   floor_plane_.assign(static_cast<std::size_t>(m->ngeom), 0);
+  excluded_.assign(static_cast<std::size_t>(m->nbody * m->nbody), 0);
+  for (int e = 0; e < m->nexclude; ++e) {
+    // MuJoCo stores ((body1 + 1) << 16) + body2 + 1.
+    const int b1 = (m->exclude_signature[e] >> 16) - 1;
+    const int b2 = (m->exclude_signature[e] & 0xFFFF) - 1;
+    excluded_[static_cast<std::size_t>(b1 * m->nbody + b2)] = 1;
+    excluded_[static_cast<std::size_t>(b2 * m->nbody + b1)] = 1;
+  }
   mj_kinematics(m, data_.get());
   for (int g = 0; g < m->ngeom; ++g)
     if (m->geom_type[g] == mjGEOM_PLANE && data_->geom_xmat[9 * g + 8] > 0.9) floor_plane_[g] = 1;
@@ -56,6 +69,9 @@ int PlanningScene::body_id(const std::string& name) const {
 
 void PlanningScene::apply_masks() {
   mjModel* m = model_.get();
+  pairs_dirty_ = true;
+  int all_robot = kBodyBit;
+  for (int a = 0; a < robot_.arm_count(); ++a) all_robot |= arm_bit(a);
   for (int g = 0; g < m->ngeom; ++g) {
     const int body = m->geom_bodyid[g];
     const bool collidable = original_contype_[g] != 0 || original_conaffinity_[g] != 0;
@@ -70,12 +86,14 @@ void PlanningScene::apply_masks() {
       m->geom_conaffinity[g] = 0;
       m->geom_margin[g] = 0;
     } else if (robot_like) {
-      m->geom_contype[g] = kRobotContype;
-      m->geom_conaffinity[g] = kRobotConaffinity;
+      const int arm = attached_arm_[body] >= 0 ? attached_arm_[body] : robot_.arm_of_body(body);
+      const int bit = arm >= 0 ? arm_bit(arm) : kBodyBit;
+      m->geom_contype[g] = bit;
+      m->geom_conaffinity[g] = kEnvBit | (all_robot & ~bit);
       m->geom_margin[g] = config_.padding;
     } else {
-      m->geom_contype[g] = kEnvContype;
-      m->geom_conaffinity[g] = kEnvConaffinity;
+      m->geom_contype[g] = kEnvBit;
+      m->geom_conaffinity[g] = all_robot;
       m->geom_margin[g] = 0;
     }
   }
@@ -298,9 +316,157 @@ bool PlanningScene::counts(const mjContact& contact) const {
   return robot1 || robot2 || arm1 >= 0 || arm2 >= 0;
 }
 
+PlanningScene::FocusScope::FocusScope(PlanningScene& scene, Focus focus, int arm)
+    : scene_(scene), focus_(scene.focus_), arm_(scene.focus_arm_) {
+  scene_.set_focus(focus, arm);
+}
+
+PlanningScene::FocusScope::~FocusScope() { scene_.set_focus(focus_, arm_); }
+
+void PlanningScene::set_focus(Focus focus, int arm) {
+  if (focus == focus_ && arm == focus_arm_) return;
+  focus_ = focus;
+  focus_arm_ = arm;
+  pairs_dirty_ = true;
+  focus_bodies_.clear();
+  if (focus == Focus::kArm)
+    focus_bodies_ = internal::subtree_bodies(
+        model_.get(), model_->jnt_bodyid[robot_.arm(arm).joints.front().joint]);
+}
+
+// Candidate geom pairs for the focus: every pair that can change and that MuJoCo's own
+// filters (masks, same body/weld, parent-child, <exclude>) would test; in arm focus the
+// environment beyond the arm's reach is left out.
+void PlanningScene::build_pairs() {
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  pairs_.clear();
+  pairs_dirty_ = false;
+  auto enabled = [&](int g) { return m->geom_contype[g] != 0 || m->geom_conaffinity[g] != 0; };
+  auto moving = [&](int g) {
+    const int b = m->geom_bodyid[g];
+    if (focus_ == Focus::kRobot) return robot_.is_robot_body(b) || attached_arm_[b] >= 0;
+    return attached_arm_[b] == focus_arm_ || robot_.arm_of_body(b) == focus_arm_;
+  };
+  // Reach of the focused arm: a sphere round its first joint that holds every link.
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double reach = 1e9;
+  if (focus_ == Focus::kArm) {
+    const int j = robot_.arm(focus_arm_).joints.front().joint;
+    centre = Eigen::Vector3d(d->xanchor[3 * j], d->xanchor[3 * j + 1], d->xanchor[3 * j + 2]);
+    focus_centre_ = centre;
+    reach = 0.3;                 // what a hand may hold
+    for (int b : focus_bodies_)  // every link lies within the chain of body offsets
+      reach += Eigen::Vector3d(m->body_pos[3 * b], m->body_pos[3 * b + 1], m->body_pos[3 * b + 2])
+                   .norm();
+    double largest = 0.0;
+    for (int b : focus_bodies_)
+      for (int g = m->body_geomadr[b]; g >= 0 && g < m->body_geomadr[b] + m->body_geomnum[b]; ++g)
+        largest = std::max(largest, m->geom_rbound[g]);
+    reach += largest + config_.padding;
+  }
+  for (int g1 = 0; g1 < m->ngeom; ++g1) {
+    if (!enabled(g1) || !moving(g1)) continue;
+    for (int g2 = 0; g2 < m->ngeom; ++g2) {
+      if (g1 == g2 || !enabled(g2) || moving(g2)) continue;
+      const bool robot2 =
+          robot_.is_robot_body(m->geom_bodyid[g2]) || attached_arm_[m->geom_bodyid[g2]] >= 0;
+      if (focus_ == Focus::kRobot && robot2) continue;  // rigid robot: self pairs never change
+      if (!((m->geom_contype[g1] & m->geom_conaffinity[g2]) ||
+            (m->geom_contype[g2] & m->geom_conaffinity[g1])))
+        continue;
+      const int b1 = m->geom_bodyid[g1];
+      const int b2 = m->geom_bodyid[g2];
+      const int w1 = m->body_weldid[b1];
+      const int w2 = m->body_weldid[b2];
+      if (w1 == w2) continue;
+      const int wp1 = m->body_weldid[m->body_parentid[w1]];
+      const int wp2 = m->body_weldid[m->body_parentid[w2]];
+      if (!mjDISABLED(mjDSBL_FILTERPARENT) && w1 != 0 && w2 != 0 && (w1 == wp2 || w2 == wp1))
+        continue;
+      if (excluded_[static_cast<std::size_t>(b1 * m->nbody + b2)]) continue;
+      if (focus_ == Focus::kArm && m->geom_type[g2] != mjGEOM_PLANE) {
+        const Eigen::Vector3d p(d->geom_xpos[3 * g2], d->geom_xpos[3 * g2 + 1],
+                                d->geom_xpos[3 * g2 + 2]);
+        if ((p - centre).norm() - m->geom_rbound[g2] > reach) continue;
+      }
+      if (!mjCOLLISIONFUNC[std::min(m->geom_type[g1], m->geom_type[g2])]
+                          [std::max(m->geom_type[g1], m->geom_type[g2])])
+        continue;
+      pairs_.emplace_back(g1, g2);
+    }
+  }
+}
+
+Collision PlanningScene::describe(const mjContact& c) const {
+  const mjModel* m = model_.get();
+  int b1 = m->geom_bodyid[c.geom1];
+  int b2 = m->geom_bodyid[c.geom2];
+  if (!robot_.is_robot_body(b1) && attached_arm_[b1] < 0) std::swap(b1, b2);
+  const char* n1 = mj_id2name(m, mjOBJ_BODY, b1);
+  const char* n2 = mj_id2name(m, mjOBJ_BODY, b2);
+  return Collision{n1 ? n1 : fmt::format("body{}", b1), n2 ? n2 : fmt::format("body{}", b2),
+                   c.dist};
+}
+
+// The focused narrow phase: bounding-sphere (or plane-distance) test, then MuJoCo's own
+// collision function for the pair.
+bool PlanningScene::scan(std::vector<Collision>* out) {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  // Arm focus prunes by distance from the shoulder: rebuild if the shoulder moved (base or
+  // torso changed between queries).
+  bool rebuild = pairs_dirty_;
+  if (focus_ == Focus::kArm && !rebuild) {
+    const int j = robot_.arm(focus_arm_).joints.front().joint;
+    rebuild = (Eigen::Vector3d(d->xanchor[3 * j], d->xanchor[3 * j + 1], d->xanchor[3 * j + 2]) -
+               focus_centre_)
+                  .norm() > 0.01;
+  }
+  if (rebuild) build_pairs();
+  mjContact buffer[mjMAXCONPAIR];
+  bool hit = false;
+  for (const auto& [g1, g2] : pairs_) {
+    const mjtNum margin = std::max(m->geom_margin[g1], m->geom_margin[g2]);
+    const mjtNum* p1 = d->geom_xpos + 3 * g1;
+    const mjtNum* p2 = d->geom_xpos + 3 * g2;
+    if (m->geom_type[g2] == mjGEOM_PLANE) {
+      const mjtNum* r = d->geom_xmat + 9 * g2;  // normal = third column
+      const mjtNum distance =
+          (p1[0] - p2[0]) * r[2] + (p1[1] - p2[1]) * r[5] + (p1[2] - p2[2]) * r[8];
+      if (distance - m->geom_rbound[g1] > margin) continue;
+    } else {
+      const mjtNum dx = p1[0] - p2[0];
+      const mjtNum dy = p1[1] - p2[1];
+      const mjtNum dz = p1[2] - p2[2];
+      const mjtNum limit = m->geom_rbound[g1] + m->geom_rbound[g2] + margin;
+      if (dx * dx + dy * dy + dz * dz > limit * limit) continue;
+    }
+    int a = g1;
+    int b = g2;
+    if (m->geom_type[a] > m->geom_type[b]) std::swap(a, b);
+    const int n = mjCOLLISIONFUNC[m->geom_type[a]][m->geom_type[b]](m, d, buffer, a, b, margin);
+    for (int k = 0; k < n; ++k) {
+      buffer[k].geom1 = a;
+      buffer[k].geom2 = b;
+      if (buffer[k].dist >= margin || !counts(buffer[k])) continue;
+      if (out == nullptr) return true;
+      out->push_back(describe(buffer[k]));
+      hit = true;
+    }
+  }
+  return hit;
+}
+
 bool PlanningScene::in_collision() {
   ++checks_;
+  if (focus_ == Focus::kArm) {
+    internal::subtree_kinematics(model_.get(), data_.get(), focus_bodies_);
+    place_attached();
+    return scan(nullptr);
+  }
   forward();
+  if (focus_ == Focus::kRobot) return scan(nullptr);
   mj_collision(model_.get(), data_.get());
   for (int i = 0; i < data_->ncon; ++i)
     if (counts(data_->contact[i])) return true;
@@ -308,21 +474,21 @@ bool PlanningScene::in_collision() {
 }
 
 std::vector<Collision> PlanningScene::collisions() {
+  std::vector<Collision> out;
+  if (focus_ != Focus::kAll) {
+    if (focus_ == Focus::kArm) {
+      internal::subtree_kinematics(model_.get(), data_.get(), focus_bodies_);
+      place_attached();
+    } else {
+      forward();
+    }
+    scan(&out);
+    return out;
+  }
   forward();
   mj_collision(model_.get(), data_.get());
-  std::vector<Collision> out;
-  const mjModel* m = model_.get();
-  for (int i = 0; i < data_->ncon; ++i) {
-    const mjContact& c = data_->contact[i];
-    if (!counts(c)) continue;
-    int b1 = m->geom_bodyid[c.geom1];
-    int b2 = m->geom_bodyid[c.geom2];
-    if (!robot_.is_robot_body(b1) && attached_arm_[b1] < 0) std::swap(b1, b2);
-    const char* n1 = mj_id2name(m, mjOBJ_BODY, b1);
-    const char* n2 = mj_id2name(m, mjOBJ_BODY, b2);
-    out.push_back(Collision{n1 ? n1 : fmt::format("body{}", b1),
-                            n2 ? n2 : fmt::format("body{}", b2), c.dist});
-  }
+  for (int i = 0; i < data_->ncon; ++i)
+    if (counts(data_->contact[i])) out.push_back(describe(data_->contact[i]));
   return out;
 }
 

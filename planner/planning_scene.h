@@ -117,6 +117,29 @@ class PlanningScene {
   void set_arm(int arm, const Eigen::VectorXd& q) { robot_.set_arm_positions(data(), arm, q); }
   void set_base(const BasePose& pose) { robot_.set_base_pose(data(), pose); }
 
+  /// What moves in the coming checks. kAll: anything may (full MuJoCo collision pass).
+  /// kArm: only one arm (and what it holds) moves, so only its links are kinematically
+  /// updated and only pairs with them are tested. kRobot: the whole robot moves rigidly over
+  /// the floor (base planning), so only robot-vs-environment pairs are tested.
+  enum class Focus { kAll, kArm, kRobot };
+  /// RAII scope of a focus; restores the previous one when it ends.
+  class FocusScope {
+   public:
+    FocusScope(PlanningScene& scene, Focus focus, int arm);
+    ~FocusScope();
+    FocusScope(const FocusScope&) = delete;
+    FocusScope& operator=(const FocusScope&) = delete;
+
+   private:
+    PlanningScene& scene_;
+    Focus focus_;
+    int arm_;
+  };
+  /// Checks until the scope ends move arm `arm` only.
+  [[nodiscard]] FocusScope focus_arm(int arm) { return FocusScope(*this, Focus::kArm, arm); }
+  /// Checks until the scope ends move the whole robot rigidly.
+  [[nodiscard]] FocusScope focus_robot() { return FocusScope(*this, Focus::kRobot, -1); }
+
   /// Forward kinematics of the planning data (places attached objects too).
   void forward();
   /// True if the state in the planning data collides (runs forward() itself).
@@ -144,6 +167,10 @@ class PlanningScene {
   };
 
   Managed& managed(const std::string& name);
+  void set_focus(Focus focus, int arm);
+  void build_pairs();
+  bool scan(std::vector<Collision>* out);
+  Collision describe(const mjContact& contact) const;
   const Managed& managed(const std::string& name) const;
   void apply_masks();
   void place_attached();
@@ -161,6 +188,14 @@ class PlanningScene {
   std::vector<char> allowed_self_;  ///< nbody×nbody robot pairs touching at qpos0
   std::vector<char> floor_plane_;   ///< per geom: an upward-facing plane (ignored)
   std::size_t checks_ = 0;
+  // Focused checking (see Focus).
+  Focus focus_ = Focus::kAll;
+  int focus_arm_ = -1;
+  bool pairs_dirty_ = true;
+  std::vector<std::pair<int, int>> pairs_;  ///< candidate geom pairs (moving, other)
+  std::vector<int> focus_bodies_;           ///< arm subtree in tree order (kArm)
+  Eigen::Vector3d focus_centre_ = Eigen::Vector3d::Zero();  ///< shoulder the pairs were built for
+  std::vector<char> excluded_;  ///< nbody×nbody <contact><exclude> pairs
 };
 
 }  // namespace autoexp::planner

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "fixture.h"
+#include "learners/random.h"
 #include "planner/ik.h"
 
 using namespace autoexp::planner;
@@ -107,4 +108,39 @@ TEST_CASE("an attached object moves with the hand and is checked with it", "[sce
   k.scene.forward();
   const Pose cup = body_pose(k.scene.data(), k.scene.body_id("cup"));
   CHECK(cup.translation().z() == Approx(1.05).margin(0.002));
+}
+
+TEST_CASE("focused checks agree with MuJoCo's full collision pass", "[scene][focus]") {
+  testing::Kitchen k;
+  k.place_base(0.0, -1.85, -M_PI / 2, 0.25);
+  autoexp::Rng rng(8);
+  const ArmModel& arm = k.scene.robot().arm(0);
+  int colliding = 0;
+  for (int i = 0; i < 300; ++i) {
+    Eigen::VectorXd q(7);
+    for (int j = 0; j < 7; ++j)
+      q[j] = rng.uniform(arm.joints[static_cast<std::size_t>(j)].lower,
+                         arm.joints[static_cast<std::size_t>(j)].upper);
+    k.scene.set_arm(0, q);
+    const bool full = k.scene.in_collision();
+    std::vector<double> reference(k.scene.data()->geom_xpos,
+                                  k.scene.data()->geom_xpos + 3 * k.model->ngeom);
+    bool focused = false;
+    {
+      auto focus = k.scene.focus_arm(0);
+      focused = k.scene.in_collision();
+      // The arm-only kinematics reproduce mj_kinematics for every geom.
+      for (int g = 0; g < 3 * k.model->ngeom; ++g)
+        REQUIRE(k.scene.data()->geom_xpos[g] ==
+                Approx(reference[static_cast<std::size_t>(g)]).margin(1e-9));
+    }
+    CHECK(full == focused);
+    colliding += full ? 1 : 0;
+    // The whole-robot focus (base planning) sees the same robot-environment contacts.
+    auto robot_focus = k.scene.focus_robot();
+    const bool base_view = k.scene.in_collision();
+    if (!full) CHECK_FALSE(base_view);
+  }
+  CHECK(colliding > 30);  // the sample exercised both outcomes
+  CHECK(colliding < 270);
 }
