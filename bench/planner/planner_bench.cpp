@@ -168,8 +168,7 @@ int main(int argc, char** argv) {
       int ok = 0;
       int lines = 0;
       std::size_t checks = 0;
-      const std::size_t checks_before = scene.check_count();
-      const double all0 = cpu_ms();
+      int recheck_failures = 0;
       for (std::size_t i = 0; i < goals.size(); ++i) {
         ArmPlannerOptions options;
         options.seed = 100 + i;
@@ -180,15 +179,29 @@ int main(int argc, char** argv) {
         ok += r.status == MotionStatus::kSuccess ? 1 : 0;
         lines += r.straight_line ? 1 : 0;
         checks += r.checks;
+        if (r.status == MotionStatus::kSuccess) {
+          // Re-check at 10x the planner's resolution with no padding: does it touch anything?
+          double extent = 0.0;
+          for (const auto& j : robot.arm(0).joints)
+            extent += (j.upper - j.lower) * (j.upper - j.lower);
+          const double saved = scene.set_padding(0.0);
+          recheck_failures +=
+              planner.first_invalid_segment(r.path, 0.0001 * std::sqrt(extent)) >= 0 ? 1 : 0;
+          scene.set_padding(saved);
+        }
       }
-      const double all = ms_since(all0);
+      double all = 0.0;
+      for (double t : times) all += t;
       std::printf(
           "arm plans (%s): median %.1f ms, p90 %.1f ms, max %.1f ms over %zu queries; %d solved, "
           "%d straight lines, %.0f checks/query, %.0f checks/s inside planning\n",
           straight ? "straight line first" : "RRTConnect forced", percentile(times, 0.5),
           percentile(times, 0.9), percentile(times, 1.0), goals.size(), ok, lines,
           static_cast<double>(checks) / static_cast<double>(goals.size()),
-          static_cast<double>(scene.check_count() - checks_before) / (all / 1000.0));
+          static_cast<double>(checks) / (all / 1000.0));
+      std::printf(
+          "  re-checked at 10x finer resolution without padding: %d of %d paths touch anything\n",
+          recheck_failures, ok);
     }
   }
 

@@ -96,3 +96,19 @@ TEST_CASE("a held cup that slips during transport is reported as object-lost", "
   CHECK(lost.failure == Failure::kObjectLost);
   CHECK_THAT(lost.detail, Catch::Contains("cup_0"));
 }
+
+TEST_CASE("the same seed replays the same motions bit for bit", "[determinism]") {
+  auto run = [](std::uint64_t seed) {
+    testing::Kitchen k(seed);
+    Embodiment& body = *k.body;
+    REQUIRE(body.navigate({0.4, 0.9, 1.2}).ok());
+    const Outcome reach = body.reach(
+        body.arm("right"), autoexp::planner::make_pose_rpy({0.76, 1.41, 0.95}, 0, 0.3, 1.2));
+    INFO(to_json(reach).dump());
+    REQUIRE(reach.ok());
+    return std::vector<double>(k.data->qpos, k.data->qpos + k.model->nq);
+  };
+  const auto a = run(21);
+  const auto b = run(21);
+  CHECK(a == b);
+}
