@@ -22,9 +22,20 @@ namespace autoexp::planner {
 /// The simulation the controller drives. `step` advances physics by one timestep (the world
 /// may hook rendering, recording or perception into it); empty = mj_step(model, data).
 struct Physics {
+  Physics() = default;
+  Physics(mjModel* m, mjData* d, std::function<void()> step_function = {})
+      : model(m), data(d), step(std::move(step_function)) {}
+
   mjModel* model = nullptr;
   mjData* data = nullptr;
   std::function<void()> step;
+  /// Optional: the world's own grasp fixation (e.g. scenario::World::attach with force), so
+  /// that its bookkeeping (attached(), sleeping objects) knows what a hand holds. Called after
+  /// the fingers were seen touching `body`; returns false when the world does not manage that
+  /// body (containers), and the embodiment then welds by itself.
+  std::function<bool(int arm, const std::string& body)> attach;
+  /// Optional counterpart of `attach` (e.g. World::detach); no-op when the arm holds nothing.
+  std::function<void(int arm)> detach;
 };
 
 /// Tracking limits of one execution.
@@ -58,6 +69,7 @@ class Controller {
 
   const RobotModel& robot() const { return robot_; }
   mjModel* model() { return physics_.model; }
+  const Physics& physics() const { return physics_; }
   mjData* data() { return physics_.data; }
   /// Simulated time, s.
   double time() const { return physics_.data->time; }

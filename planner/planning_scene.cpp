@@ -301,7 +301,7 @@ bool PlanningScene::counts(const mjContact& contact) const {
     // pairs count when they really penetrate (no padding) and do not touch by design.
     const int arm_a = robot_.arm_of_body(b1);
     if (arm_a >= 0 && arm_a == robot_.arm_of_body(b2)) return false;
-    if (contact.dist >= 0.0) return false;
+    if (contact.dist >= -config_.self_tolerance) return false;
     return allowed_self_[static_cast<std::size_t>(b1 * m->nbody + b2)] == 0;
   }
   // An attached object may touch the hand holding it (and another object in that hand).

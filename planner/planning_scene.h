@@ -21,6 +21,10 @@ namespace autoexp::planner {
 /// Settings of a planning scene.
 struct PlanningSceneConfig {
   double padding = 0.01;  ///< safety distance (m) between robot/attached geoms and the rest
+  /// Robot links may overlap each other this deep (m) before it counts: the world's robot
+  /// does not collide with itself physically, and its park pose rests the upper arms 1 cm
+  /// into the torso's box; links passing through each other go far deeper.
+  double self_tolerance = 0.02;
 };
 
 /// One offending contact, for diagnostics ("which link hit what").

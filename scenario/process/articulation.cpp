@@ -84,6 +84,34 @@ ContainerJoint articulation_from_model(const mjModel* m, const mjData* d, const 
   return c;
 }
 
+ContainerJoint container_joint(const Container& k) {
+  ContainerJoint c;
+  c.container = k.name;
+  c.joint = k.joint;
+  c.body = k.body;
+  c.type = k.kind == Container::Kind::kRevolute ? ContainerJoint::Type::kRevolute
+                                                : ContainerJoint::Type::kPrismatic;
+  c.lower = k.range.first;
+  c.upper = k.range.second;
+  const Eigen::Vector3d axis(k.axis[0], k.axis[1], k.axis[2]);
+  c.axis_frame = frame_on_axis(Eigen::Vector3d(k.anchor[0], k.anchor[1], k.anchor[2]), axis);
+  const Eigen::Vector3d x =
+      Eigen::Vector3d(k.handle_approach[0], k.handle_approach[1], k.handle_approach[2])
+          .normalized();
+  const Eigen::Vector3d y =
+      Eigen::Vector3d(k.handle_closing[0], k.handle_closing[1], k.handle_closing[2]).normalized();
+  Pose handle = Pose::Identity();
+  handle.linear().col(0) = x;
+  handle.linear().col(1) = y;
+  handle.linear().col(2) = x.cross(y);
+  handle.translation() =
+      Eigen::Vector3d(k.handle_position[0], k.handle_position[1], k.handle_position[2]);
+  // The knowledge describes the closed state (joint at its lower limit).
+  c.handle = joint_motion(c, c.lower).inverse() * c.axis_frame.inverse() * handle;
+  c.grasp = Pose::Identity();
+  return c;
+}
+
 double joint_value(const ContainerJoint& c, double degree) {
   return c.lower + std::clamp(degree, 0.0, 1.0) * (c.upper - c.lower);
 }

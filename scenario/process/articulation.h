@@ -13,6 +13,7 @@
 
 #include "planner/pose.h"
 #include "planner/robot_model.h"
+#include "scenario/knowledge/knowledge.h"
 #include "scenario/process/embodiment.h"
 #include "scenario/process/outcome.h"
 
@@ -39,6 +40,11 @@ struct ContainerJoint {
 ContainerJoint articulation_from_model(const mjModel* m, const mjData* d, const std::string& joint,
                                        const std::string& handle_site, const planner::Pose& grasp,
                                        const std::string& container = "");
+
+/// The knowledge base's description of a container (scenario/knowledge furniture.yaml:
+/// kind, joint, axis, anchor, range, handle grasp frame in the closed state) as a
+/// ContainerJoint; the handle frame is the TCP grasp frame (x = approach, y = closing).
+ContainerJoint container_joint(const Container& container);
 
 /// Joint value for an opening degree (0 = lower limit, 1 = upper limit).
 double joint_value(const ContainerJoint& c, double degree);

@@ -81,8 +81,10 @@ Outcome Embodiment::enclose(int arm, const std::string& object) {
                            touch.fingers, object, fingers.size() > 0 ? fingers[0] : 0.0);
     return finish(o);
   }
-  // Physics: weld the object to the hand. Planning scene: attach it to the same hand.
-  weld_to_hand(model(), data(), a, body);
+  // Physics: weld the object to the hand (through the world when it manages the object).
+  // Planning scene: attach it to the same hand.
+  const planner::Physics& physics = controller_.physics();
+  if (!physics.attach || !physics.attach(arm, object)) weld_to_hand(model(), data(), a, body);
   sync();
   if (!scene_.attached_arm(object)) {
     try {
@@ -153,6 +155,7 @@ Outcome Embodiment::release(int arm) {
   Held& h = held_.at(static_cast<std::size_t>(arm));
   Outcome o = begin("release", arm, h.object);
   const planner::ArmConfig& ac = robot().config().arms.at(static_cast<std::size_t>(arm));
+  if (controller_.physics().detach) controller_.physics().detach(arm);
   release_weld(model(), robot().arm(arm));
   controller_.set_gripper(arm, ac.gripper.open);
   controller_.wait_gripper(arm, 1.0);

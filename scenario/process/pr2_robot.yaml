@@ -1,6 +1,7 @@
 # Robot configuration of the PR2-like robot in scenario/models/robot.xml (names from
 # scenario/models/README.md): which joints, actuators, sites and bodies the embodiment
-# (planner/ and the process modules) drives. Angles in rad, lengths in m, speeds per second.
+# (planner/ and the process modules) drives; the park pose is the world's park_pose()
+# (scenario/world/world.h). Angles in rad, lengths in m, speeds per second.
 root_body: base_link
 gravity_compensation: true
 base:
@@ -36,7 +37,7 @@ arms:
       bodies: [l_gripper_l_finger_link, l_gripper_r_finger_link]
       open: 0.04
       closed: 0.0
-    park: [0.1, 1.1, 0.0, -2.05, 0.0, -1.1, 0.0]
+    park: [0.0, 1.25, 0.0, -2.25, 0.0, -1.4, 0.0]
     max_velocity: 0.8
     max_acceleration: 1.5
   - name: right
@@ -54,6 +55,6 @@ arms:
       bodies: [r_gripper_l_finger_link, r_gripper_r_finger_link]
       open: 0.04
       closed: 0.0
-    park: [-0.1, 1.1, 0.0, -2.05, 0.0, -1.1, 0.0]
+    park: [0.0, 1.25, 0.0, -2.25, 0.0, -1.4, 0.0]
     max_velocity: 0.8
     max_acceleration: 1.5

@@ -49,11 +49,38 @@ TEST_CASE("the opening trajectory follows the joint", "[articulation]") {
                                               autoexp::planner::yaw_of(h0))) == Approx(1.0));
 }
 
+TEST_CASE("the knowledge base's containers give the model's opening trajectories",
+          "[articulation]") {
+  testing::Kitchen k;
+  const KnowledgeBase kb = KnowledgeBase::load(KnowledgeBase::default_dir());
+  struct Case {
+    const char* container;
+    const char* site;
+    Pose grasp;
+  };
+  for (const Case& t :
+       {Case{"island_drawer_right", "island_drawer_right_handle_site",
+             axes({0, -1, 0}, {0, 0, 1}, {-1, 0, 0})},
+        Case{"fridge", "fridge_door_handle_site", axes({-1, 0, 0}, {0, 1, 0}, {0, 0, -1})}}) {
+    INFO(t.container);
+    const ContainerJoint from_kb = container_joint(kb.container(t.container));
+    const ContainerJoint from_model =
+        articulation_from_model(k.model.get(), k.data.get(), from_kb.joint, t.site, t.grasp);
+    CHECK(from_kb.type == from_model.type);
+    CHECK(from_kb.upper == Approx(from_model.upper));
+    for (double degree : {0.0, 0.5, 1.0}) {
+      const Pose a = handle_pose(from_kb, joint_value(from_kb, degree)) * from_kb.grasp;
+      const Pose b = handle_pose(from_model, joint_value(from_model, degree)) * from_model.grasp;
+      CHECK((a.translation() - b.translation()).norm() < 0.002);
+      CHECK(Eigen::AngleAxisd(a.linear() * b.linear().transpose()).angle() < 0.01);
+    }
+  }
+}
+
 TEST_CASE("a drawer opens to degree 1.0 and closes again", "[articulation][drawer]") {
   testing::Kitchen k(3);
-  const ContainerJoint drawer = articulation_from_model(
-      k.model.get(), k.data.get(), "island_drawer_right_joint", "island_drawer_right_handle_site",
-      axes({0, -1, 0}, {0, 0, 1}, {-1, 0, 0}), "island_drawer_right");
+  const ContainerJoint drawer = container_joint(
+      KnowledgeBase::load(KnowledgeBase::default_dir()).container("island_drawer_right"));
   Embodiment& body = *k.body;
   REQUIRE(body.navigate({-0.5, 0.35, -M_PI / 2}).ok());
   REQUIRE(body.move_torso(0.1).ok());
@@ -74,9 +101,8 @@ TEST_CASE("a drawer opens to degree 1.0 and closes again", "[articulation][drawe
 
 TEST_CASE("the fridge door opens while the robot evades it, and closes", "[articulation][door]") {
   testing::Kitchen k(5);
-  const ContainerJoint door = articulation_from_model(
-      k.model.get(), k.data.get(), "fridge_door_joint", "fridge_door_handle_site",
-      axes({-1, 0, 0}, {0, -1, 0}, {0, 0, 1}), "fridge");
+  const ContainerJoint door =
+      container_joint(KnowledgeBase::load(KnowledgeBase::default_dir()).container("fridge"));
   Embodiment& body = *k.body;
   REQUIRE(body.navigate({-1.6, 1.0, M_PI}).ok());
   REQUIRE(body.move_torso(0.2).ok());

@@ -19,13 +19,15 @@ struct Kitchen {
       planner::load_robot_config(std::string(kSourceDir) + "/scenario/process/pr2_robot.yaml");
   std::unique_ptr<Embodiment> body;
 
-  explicit Kitchen(std::uint64_t seed = 1) {
+  /// `hooks` may carry the world's attach/detach (model and data are filled in here).
+  explicit Kitchen(std::uint64_t seed = 1, planner::Physics hooks = {}) {
     const planner::RobotModel robot(model.get(), config);
     for (int a = 0; a < robot.arm_count(); ++a)
       robot.set_arm_positions(data.get(), a, robot.arm(a).park);
     mj_forward(model.get(), data.get());
-    body =
-        std::make_unique<Embodiment>(planner::Physics{model.get(), data.get(), {}}, config, seed);
+    hooks.model = model.get();
+    hooks.data = data.get();
+    body = std::make_unique<Embodiment>(std::move(hooks), config, seed);
     body->controller().wait(0.2);
   }
   /// Puts a free body at `pose` (and zero velocity).

@@ -68,7 +68,20 @@ TEST_CASE("unreachable reaches and empty grasps carry their failure classes", "[
 }
 
 TEST_CASE("a held cup that slips during transport is reported as object-lost", "[monitor]") {
-  testing::Kitchen k;
+  // The world's grasp fixation is used when it is wired in (here: a recording stand-in that
+  // welds the way scenario::World::attach does).
+  std::vector<std::string> calls;
+  autoexp::planner::Physics hooks;
+  testing::Kitchen* kitchen = nullptr;
+  hooks.attach = [&](int arm, const std::string& body) {
+    calls.push_back("attach " + std::to_string(arm) + " " + body);
+    const int id = mj_name2id(kitchen->model.get(), mjOBJ_BODY, body.c_str());
+    weld_to_hand(kitchen->model.get(), kitchen->data.get(), kitchen->body->robot().arm(arm), id);
+    return true;
+  };
+  hooks.detach = [&](int arm) { calls.push_back("detach " + std::to_string(arm)); };
+  testing::Kitchen k(1, hooks);
+  kitchen = &k;
   Embodiment& body = *k.body;
   const int left = body.arm("left");
   // Put the cup between the open fingers and enclose it.
@@ -95,6 +108,10 @@ TEST_CASE("a held cup that slips during transport is reported as object-lost", "
   INFO(to_json(lost).dump());
   CHECK(lost.failure == Failure::kObjectLost);
   CHECK_THAT(lost.detail, Catch::Contains("cup_0"));
+  REQUIRE(calls.size() == 1);
+  CHECK(calls[0] == "attach 0 cup_0");
+  body.release(left);
+  CHECK(calls.back() == "detach 0");
 }
 
 TEST_CASE("the same seed replays the same motions bit for bit", "[determinism]") {
