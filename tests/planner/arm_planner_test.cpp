@@ -33,7 +33,7 @@ double planner_step(const PlanningScene& scene, int arm) {
 
 }  // namespace
 
-TEST_CASE("planned arm paths are collision-free when re-checked 10x finer", "[arm]") {
+TEST_CASE("planner: planned arm paths are collision-free when re-checked 10x finer", "[arm]") {
   CounterScene s;
   const double fine = planner_step(s.scene, 0) / 10.0;
   int sampled = 0;
@@ -55,7 +55,7 @@ TEST_CASE("planned arm paths are collision-free when re-checked 10x finer", "[ar
   CHECK(sampled == 6);
 }
 
-TEST_CASE("the same seed gives the same path; another seed another one", "[arm]") {
+TEST_CASE("planner: the same seed gives the same path; another seed another one", "[arm]") {
   CounterScene s;
   ArmPlannerOptions options;
   options.try_straight_line = false;
@@ -79,7 +79,7 @@ TEST_CASE("the same seed gives the same path; another seed another one", "[arm]"
   CHECK(differs);
 }
 
-TEST_CASE("arm planning failures carry the thesis classes", "[arm]") {
+TEST_CASE("planner: arm planning failures carry the thesis classes", "[arm]") {
   CounterScene s;
   // Unreachable pose → no-ik-solution.
   const ArmPlanResult far =
@@ -105,7 +105,7 @@ TEST_CASE("arm planning failures carry the thesis classes", "[arm]") {
          starved.status == MotionStatus::kPlanningFailed));
 }
 
-TEST_CASE("Cartesian lines keep the TCP on the segment and respect collisions", "[arm]") {
+TEST_CASE("planner: Cartesian lines keep the TCP on the segment and respect collisions", "[arm]") {
   CounterScene s;
   IkSolver& ik = s.planner.ik();
   const IkResult pre = ik.solve(0, pregrasp());
@@ -129,7 +129,7 @@ TEST_CASE("Cartesian lines keep the TCP on the segment and respect collisions", 
         0.0011);
 }
 
-TEST_CASE("with the work-space split each arm stays on its side", "[arm][dual]") {
+TEST_CASE("planner: with the work-space split each arm stays on its side", "[arm][dual]") {
   CounterScene s;
   ArmPlannerOptions split;
   split.workspace_split = true;

@@ -33,7 +33,7 @@ State start_state() {
 
 }  // namespace
 
-TEST_CASE("A* finds the cheapest re-arrangement (Table 4.4 weights)", "[astar]") {
+TEST_CASE("planner: A* finds the cheapest re-arrangement (Table 4.4 weights)", "[astar]") {
   const Rack rack = make_rack();
   // Cereal to the top of column 2, soap down to the bottom of column 0.
   Goal goal;
@@ -64,7 +64,7 @@ TEST_CASE("A* finds the cheapest re-arrangement (Table 4.4 weights)", "[astar]")
   CHECK(best.cost == Approx(sum));
 }
 
-TEST_CASE("several solutions come in descending quality and differ", "[astar]") {
+TEST_CASE("planner: several solutions come in descending quality and differ", "[astar]") {
   const Rack rack = make_rack();
   Goal goal;
   goal.entries = {{1, 0, 1}};  // milk one column to the left
@@ -85,7 +85,7 @@ TEST_CASE("several solutions come in descending quality and differ", "[astar]") 
     }
 }
 
-TEST_CASE("generic goals and several goal states match many end states", "[astar]") {
+TEST_CASE("planner: generic goals and several goal states match many end states", "[astar]") {
   const Rack rack = make_rack();
   // "Soap anywhere on the bottom shelves": the nearest bottom shelf wins.
   Goal anywhere_low;
@@ -104,7 +104,7 @@ TEST_CASE("generic goals and several goal states match many end states", "[astar
   CHECK(two.solutions[0].cost == Approx(2.4));
 }
 
-TEST_CASE("impossible goals exhaust the space; the budget is an expansion count", "[astar]") {
+TEST_CASE("planner: impossible goals exhaust the space; the budget is an expansion count", "[astar]") {
   const Rack tight(1, 2, 1, {"a", "b"});
   State s;
   s.objects = {Placement{Placement::kRack, {0, 0}}, Placement{Placement::kRack, {0, 1}}};
@@ -120,7 +120,7 @@ TEST_CASE("impossible goals exhaust the space; the budget is an expansion count"
   CHECK_FALSE(cut.exhausted);
 }
 
-TEST_CASE("handover is used when it beats moving the base", "[astar]") {
+TEST_CASE("planner: handover is used when it beats moving the base", "[astar]") {
   // With Table 4.4's weights one base move (1.0) is cheaper than a handover (1.5)...
   State s = start_state();
   s.base = 1;
@@ -142,7 +142,7 @@ TEST_CASE("handover is used when it beats moving the base", "[astar]") {
   CHECK(handover);
 }
 
-TEST_CASE("the search is deterministic", "[astar]") {
+TEST_CASE("planner: the search is deterministic", "[astar]") {
   const Rack rack = make_rack();
   Goal goal;
   goal.entries = {{0, 2, 3}, {1, 0, 2}, {2, 1, 0}};

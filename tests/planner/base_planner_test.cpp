@@ -33,7 +33,7 @@ bool path_free(PlanningScene& scene, const std::vector<BasePose>& path, double p
 
 }  // namespace
 
-TEST_CASE("the base plans around the pantry's concave corner", "[base]") {
+TEST_CASE("planner: the base plans around the pantry's concave corner", "[base]") {
   testing::Kitchen k;
   BasePlanner planner(k.scene);
   CHECK(planner.bounds().x_min == Approx(-3.1).margin(0.05));
@@ -53,7 +53,7 @@ TEST_CASE("the base plans around the pantry's concave corner", "[base]") {
   for (const auto& p : r.path) CHECK_FALSE((p.x > 0.5 && p.y > 0.5));
 }
 
-TEST_CASE("a blocked or unreachable goal is reported, not approached", "[base]") {
+TEST_CASE("planner: a blocked or unreachable goal is reported, not approached", "[base]") {
   testing::Kitchen k;
   BasePlanner planner(k.scene);
   const BasePlanResult inside = planner.plan(BasePose{0, 0, 0}, BasePose{0.0, -2.6, 0.0});
@@ -67,7 +67,7 @@ TEST_CASE("a blocked or unreachable goal is reported, not approached", "[base]")
   CHECK(pantry.goal_blocked);
 }
 
-TEST_CASE("base plans are deterministic per seed and keep yaw continuous", "[base]") {
+TEST_CASE("planner: base plans are deterministic per seed and keep yaw continuous", "[base]") {
   testing::Kitchen k;
   k.place_base(2.2, -0.3, 4 * M_PI);  // two full turns already on the yaw joint
   BasePlanner planner(k.scene);

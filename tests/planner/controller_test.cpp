@@ -17,7 +17,7 @@ Trajectory arm_trajectory(const RobotModel& robot, int arm,
 }
 }  // namespace
 
-TEST_CASE("the arm follows a planned path and settles at its end", "[controller]") {
+TEST_CASE("planner: the arm follows a planned path and settles at its end", "[controller]") {
   testing::Kitchen k;
   Controller controller(Physics{k.model.get(), k.data.get(), {}}, k.config);
   controller.wait(0.3);
@@ -37,7 +37,7 @@ TEST_CASE("the arm follows a planned path and settles at its end", "[controller]
   CHECK((robot.arm_positions(k.data.get(), 1) - robot.arm(1).park).cwiseAbs().maxCoeff() < 0.01);
 }
 
-TEST_CASE("a motion into the counter fails as control-failed", "[controller]") {
+TEST_CASE("planner: a motion into the counter fails as control-failed", "[controller]") {
   testing::Kitchen k;
   k.place_base(0.0, -1.85, -M_PI / 2, 0.25);
   Controller controller(Physics{k.model.get(), k.data.get(), {}}, k.config);
@@ -58,7 +58,7 @@ TEST_CASE("a motion into the counter fails as control-failed", "[controller]") {
              Catch::Contains("tracking error") && Catch::Contains("l_shoulder_lift_joint"));
 }
 
-TEST_CASE("the base follows a planned path around the corner", "[controller][base]") {
+TEST_CASE("planner: the base follows a planned path around the corner", "[controller][base]") {
   testing::Kitchen k;
   k.place_base(2.2, -0.3, 0.0);
   Controller controller(Physics{k.model.get(), k.data.get(), {}}, k.config);
@@ -81,7 +81,7 @@ TEST_CASE("the base follows a planned path around the corner", "[controller][bas
   CHECK(r.max_error < 0.05);
 }
 
-TEST_CASE("a monitor stops a motion with its reason", "[controller]") {
+TEST_CASE("planner: a monitor stops a motion with its reason", "[controller]") {
   testing::Kitchen k;
   Controller controller(Physics{k.model.get(), k.data.get(), {}}, k.config);
   const RobotModel& robot = controller.robot();

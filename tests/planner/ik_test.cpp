@@ -15,7 +15,7 @@ Pose cup_grasp(double x = 0.0) {
 }
 }  // namespace
 
-TEST_CASE("IK converges on reachable poses within tolerance", "[ik]") {
+TEST_CASE("planner: IK converges on reachable poses within tolerance", "[ik]") {
   testing::Kitchen k;
   k.place_base(0.0, -1.85, -M_PI / 2, 0.25);
   IkSolver ik(k.scene);
@@ -38,7 +38,7 @@ TEST_CASE("IK converges on reachable poses within tolerance", "[ik]") {
   }
 }
 
-TEST_CASE("IK reports unreachable and colliding poses instead of returning them", "[ik]") {
+TEST_CASE("planner: IK reports unreachable and colliding poses instead of returning them", "[ik]") {
   testing::Kitchen k;
   k.place_base(0.0, -1.85, -M_PI / 2, 0.25);
   IkSolver ik(k.scene);
@@ -59,7 +59,7 @@ TEST_CASE("IK reports unreachable and colliding poses instead of returning them"
   CHECK(k.scene.robot().arm_positions(k.scene.data(), 0).isApprox(before));
 }
 
-TEST_CASE("IK is deterministic for a seed", "[ik]") {
+TEST_CASE("planner: IK is deterministic for a seed", "[ik]") {
   testing::Kitchen k;
   k.place_base(0.0, -1.85, -M_PI / 2, 0.25);
   k.scene.register_object("cup");
@@ -76,7 +76,7 @@ TEST_CASE("IK is deterministic for a seed", "[ik]") {
   CHECK(a.attempts == b.attempts);
 }
 
-TEST_CASE("the grasp chain places the wrist so that the TCP meets the handle", "[ik][pose]") {
+TEST_CASE("planner: the grasp chain places the wrist so that the TCP meets the handle", "[ik][pose]") {
   // Thesis figure 6.3: object with a handle on its side; the TCP should stop 5 cm before it.
   const Pose world_object = make_pose_rpy(Eigen::Vector3d(1.0, 2.0, 0.8), 0.0, 0.0, 0.7);
   const Pose object_handle = make_pose_rpy(Eigen::Vector3d(0.06, 0.0, 0.03), 0.0, 0.0, M_PI);

@@ -10,7 +10,7 @@
 
 using namespace autoexp::planner;
 
-TEST_CASE("the parked robot in the open is free; inside furniture it collides", "[scene]") {
+TEST_CASE("planner: the parked robot in the open is free; inside furniture it collides", "[scene]") {
   testing::Kitchen k;
   CHECK_FALSE(k.scene.in_collision());
   k.scene.set_base(BasePose{0.0, -2.5, 0.0});
@@ -24,7 +24,7 @@ TEST_CASE("the parked robot in the open is free; inside furniture it collides", 
   CHECK(k.scene.collisions().empty());
 }
 
-TEST_CASE("collision objects can be added, removed, ignored and cleared", "[scene]") {
+TEST_CASE("planner: collision objects can be added, removed, ignored and cleared", "[scene]") {
   testing::Kitchen k;
   k.place_base(0.0, -1.85, -M_PI / 2, 0.25);
   IkSolver ik(k.scene);
@@ -71,7 +71,7 @@ TEST_CASE("collision objects can be added, removed, ignored and cleared", "[scen
   CHECK_THROWS_AS(k.scene.remove_object("plate"), std::invalid_argument);  // not registered
 }
 
-TEST_CASE("an attached object moves with the hand and is checked with it", "[scene]") {
+TEST_CASE("planner: an attached object moves with the hand and is checked with it", "[scene]") {
   testing::Kitchen k;
   k.place_base(0.0, -1.85, -M_PI / 2, 0.25);
   IkSolver ik(k.scene);
@@ -110,7 +110,7 @@ TEST_CASE("an attached object moves with the hand and is checked with it", "[sce
   CHECK(cup.translation().z() == Approx(1.05).margin(0.002));
 }
 
-TEST_CASE("focused checks agree with MuJoCo's full collision pass", "[scene][focus]") {
+TEST_CASE("planner: focused checks agree with MuJoCo's full collision pass", "[scene][focus]") {
   testing::Kitchen k;
   k.place_base(0.0, -1.85, -M_PI / 2, 0.25);
   autoexp::Rng rng(8);

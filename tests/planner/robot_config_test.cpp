@@ -20,7 +20,7 @@ std::string write_temp(const std::string& text) {
 }
 }  // namespace
 
-TEST_CASE("robot.yaml of the test kitchen loads and resolves", "[robot_config]") {
+TEST_CASE("planner: robot.yaml of the test kitchen loads and resolves", "[robot_config]") {
   const RobotConfig config = load_robot_config(testdata("robot.yaml"));
   REQUIRE(config.arms.size() == 2);
   CHECK(config.arms[0].name == "left");
@@ -39,7 +39,7 @@ TEST_CASE("robot.yaml of the test kitchen loads and resolves", "[robot_config]")
   CHECK(robot.arm(0).hand_to_tcp.translation().x() == Approx(0.135));
 }
 
-TEST_CASE("malformed robot configurations name file, line and field", "[robot_config]") {
+TEST_CASE("planner: malformed robot configurations name file, line and field", "[robot_config]") {
   const std::string bad_type = write_temp("arms:\n  - name: left\n    joints: 3\n");
   try {
     load_robot_config(bad_type);
@@ -60,7 +60,7 @@ TEST_CASE("malformed robot configurations name file, line and field", "[robot_co
   std::remove(mismatch.c_str());
 }
 
-TEST_CASE("a configuration naming parts the model lacks is rejected", "[robot_config]") {
+TEST_CASE("planner: a configuration naming parts the model lacks is rejected", "[robot_config]") {
   RobotConfig config = load_robot_config(testdata("robot.yaml"));
   config.arms[0].tcp_site = "no_such_site";
   auto model = load_model(testdata("kitchen_robot.xml"));

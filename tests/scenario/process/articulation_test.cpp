@@ -24,7 +24,7 @@ double degree_of(testing::Kitchen& k, const ContainerJoint& c) {
 }
 }  // namespace
 
-TEST_CASE("the opening trajectory follows the joint", "[articulation]") {
+TEST_CASE("process: the opening trajectory follows the joint", "[articulation]") {
   testing::Kitchen k;
   const ContainerJoint drawer = articulation_from_model(
       k.model.get(), k.data.get(), "island_drawer_right_joint", "island_drawer_right_handle_site",
@@ -49,7 +49,7 @@ TEST_CASE("the opening trajectory follows the joint", "[articulation]") {
                                               autoexp::planner::yaw_of(h0))) == Approx(1.0));
 }
 
-TEST_CASE("the knowledge base's containers give the model's opening trajectories",
+TEST_CASE("process: the knowledge base's containers give the model's opening trajectories",
           "[articulation]") {
   testing::Kitchen k;
   const KnowledgeBase kb = KnowledgeBase::load(KnowledgeBase::default_dir());
@@ -77,7 +77,7 @@ TEST_CASE("the knowledge base's containers give the model's opening trajectories
   }
 }
 
-TEST_CASE("a drawer opens to degree 1.0 and closes again", "[articulation][drawer]") {
+TEST_CASE("process: a drawer opens to degree 1.0 and closes again", "[articulation][drawer]") {
   testing::Kitchen k(3);
   const ContainerJoint drawer = container_joint(
       KnowledgeBase::load(KnowledgeBase::default_dir()).container("island_drawer_right"));
@@ -99,7 +99,7 @@ TEST_CASE("a drawer opens to degree 1.0 and closes again", "[articulation][drawe
   CHECK(body.held_object(body.arm("left")).empty());
 }
 
-TEST_CASE("the fridge door opens while the robot evades it, and closes", "[articulation][door]") {
+TEST_CASE("process: the fridge door opens while the robot evades it, and closes", "[articulation][door]") {
   testing::Kitchen k(5);
   const ContainerJoint door =
       container_joint(KnowledgeBase::load(KnowledgeBase::default_dir()).container("fridge"));

@@ -9,7 +9,7 @@ using namespace autoexp::scenario;
 using autoexp::planner::BasePose;
 using autoexp::planner::Pose;
 
-TEST_CASE("navigation reaches a goal behind the island; blocked goals fail", "[navigate]") {
+TEST_CASE("process: navigation reaches a goal behind the island; blocked goals fail", "[navigate]") {
   testing::Kitchen k;
   Embodiment& body = *k.body;
   // From the free floor at the origin to the pantry side of the island (concave floor).
@@ -27,7 +27,7 @@ TEST_CASE("navigation reaches a goal behind the island; blocked goals fail", "[n
   CHECK(std::hypot(still.x - at.x, still.y - at.y) < 0.01);  // nothing moved
 }
 
-TEST_CASE("look points the head camera at a point", "[look]") {
+TEST_CASE("process: look points the head camera at a point", "[look]") {
   testing::Kitchen k;
   Embodiment& body = *k.body;
   const Eigen::Vector3d target(1.5, -1.0, 0.75);
@@ -43,7 +43,7 @@ TEST_CASE("look points the head camera at a point", "[look]") {
   CHECK(behind.failure == Failure::kManipulationPoseUnreachable);
 }
 
-TEST_CASE("unreachable reaches and empty grasps carry their failure classes", "[reach][enclose]") {
+TEST_CASE("process: unreachable reaches and empty grasps carry their failure classes", "[reach][enclose]") {
   testing::Kitchen k;
   Embodiment& body = *k.body;
   const int left = body.arm("left");
@@ -67,7 +67,7 @@ TEST_CASE("unreachable reaches and empty grasps carry their failure classes", "[
   CHECK(json["motion"] == "success");
 }
 
-TEST_CASE("a held cup that slips during transport is reported as object-lost", "[monitor]") {
+TEST_CASE("process: a held cup that slips during transport is reported as object-lost", "[monitor]") {
   // The world's grasp fixation is used when it is wired in (here: a recording stand-in that
   // welds the way scenario::World::attach does).
   std::vector<std::string> calls;
@@ -114,7 +114,7 @@ TEST_CASE("a held cup that slips during transport is reported as object-lost", "
   CHECK(calls.back() == "detach 0");
 }
 
-TEST_CASE("the same seed replays the same motions bit for bit", "[determinism]") {
+TEST_CASE("process: the same seed replays the same motions bit for bit", "[determinism]") {
   auto run = [](std::uint64_t seed) {
     testing::Kitchen k(seed);
     Embodiment& body = *k.body;
