@@ -78,6 +78,8 @@ class PlanningScene {
   void attach_object(const std::string& name, int arm);
   /// Detaches an object; it stays present at the pose it had when it was detached.
   void detach_object(const std::string& name);
+  /// True if `name` was registered.
+  bool is_registered(const std::string& name) const { return objects_.count(name) > 0; }
   /// State of a registered object; throws std::invalid_argument if it is not registered.
   ObjectState object_state(const std::string& name) const;
   /// The arm an object is attached to, if any.

@@ -33,9 +33,13 @@ Outcome Embodiment::reach_for_approach(int arm, const Pose& pre, const Pose& at,
       last = solution.detail;
       continue;
     }
-    auto scope = scene_.without_objects(ignore);
-    const planner::ArmPlanResult approach =
-        arm_planner_.plan_linear(arm, solution.q, at, config_.linear, config_.ik);
+    // Only the straight approach may touch the ignored objects; the way to the pre-pose
+    // avoids them like everything else.
+    planner::ArmPlanResult approach;
+    {
+      auto scope = scene_.without_objects(ignore);
+      approach = arm_planner_.plan_linear(arm, solution.q, at, config_.linear, config_.ik);
+    }
     if (approach.status != MotionStatus::kSuccess) {
       last = "approach from the pre-pose: " + approach.detail;
       last_status = approach.status;
@@ -86,13 +90,7 @@ Outcome Embodiment::enclose(int arm, const std::string& object) {
   const planner::Physics& physics = controller_.physics();
   if (!physics.attach || !physics.attach(arm, object)) weld_to_hand(model(), data(), a, body);
   sync();
-  if (!scene_.attached_arm(object)) {
-    try {
-      scene_.object_state(object);
-    } catch (const std::invalid_argument&) {
-      scene_.register_object(object);
-    }
-  }
+  if (!scene_.is_registered(object)) scene_.register_object(object);
   scene_.attach_object(object, arm);
   Held& h = held_.at(static_cast<std::size_t>(arm));
   h.object = object;

@@ -5,7 +5,9 @@
 
 #include "autoexp/build_info.h"
 #include "planner/mujoco_ptr.h"
+#include "scenario/knowledge/knowledge.h"
 #include "scenario/process/embodiment.h"
+#include "scenario/process/grasp_choice.h"
 #include "scenario/process/snapshot.h"
 
 namespace autoexp::scenario {
@@ -68,15 +70,20 @@ PickPlaceDemoResult run_pickplace_demo(const PickPlaceDemoOptions& options) {
   body.sync();
   body.scene().register_object(options.object);
   body.scene().add_object(options.object, body.true_pose(options.object));
-  // Side grasp 6 cm up the cup, approached from the robot (world +y, towards the handle's
-  // far side) and 0.5 rad from above so that the forearm clears the counter; fingers close
-  // horizontally across the cup.
+  // The knowledge base's side grasp of a cup, the variant approaching from the robot's side,
+  // tipped 0.5 rad down so that the forearm clears the counter edge.
+  const KnowledgeBase kb = KnowledgeBase::load(KnowledgeBase::default_dir());
+  const Grasp* side = nullptr;
+  const std::string type = options.object.substr(0, options.object.rfind('_'));
+  for (const Grasp& g : kb.grasps(type))
+    if (g.name == "side") side = &g;
+  if (side == nullptr) throw std::runtime_error("knowledge base: " + type + " has no 'side' grasp");
   const Pose cup_now = body.true_pose(options.object);
-  const double approach_yaw = M_PI / 2;  // world direction of the approach
-  const Pose object_to_grasp = planner::make_pose_rpy(Eigen::Vector3d(0, 0, 0.06), 0, 0.5,
-                                                      approach_yaw - planner::yaw_of(cup_now));
+  const planner::BasePose stand{0.75, 1.38, M_PI / 2};
+  const Pose object_to_grasp =
+      choose_grasp_frame(*side, cup_now, Eigen::Vector3d(stand.x, stand.y, 0.0), 0.5);
 
-  bool ok = run(body.navigate(planner::BasePose{0.75, 1.38, M_PI / 2}));
+  bool ok = run(body.navigate(stand));
   ok = ok && run(body.move_torso(0.3));
   ok = ok && run(body.look_at(cup_now.translation()));
   ok = ok && run(body.pick(left, options.object, object_to_grasp));

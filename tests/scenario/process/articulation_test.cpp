@@ -99,7 +99,8 @@ TEST_CASE("process: a drawer opens to degree 1.0 and closes again", "[articulati
   CHECK(body.held_object(body.arm("left")).empty());
 }
 
-TEST_CASE("process: the fridge door opens while the robot evades it, and closes", "[articulation][door]") {
+TEST_CASE("process: the fridge door opens while the robot evades it, and closes",
+          "[articulation][door]") {
   testing::Kitchen k(5);
   const ContainerJoint door =
       container_joint(KnowledgeBase::load(KnowledgeBase::default_dir()).container("fridge"));

@@ -7,7 +7,8 @@
 
 using namespace autoexp::scenario;
 
-TEST_CASE("process: pick up cup, carry it across the kitchen, put it down on the table", "[pickplace]") {
+TEST_CASE("process: pick up cup, carry it across the kitchen, put it down on the table",
+          "[pickplace]") {
   PickPlaceDemoOptions options;
   options.seed = 11;
   const PickPlaceDemoResult r = run_pickplace_demo(options);

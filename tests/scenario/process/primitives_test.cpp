@@ -3,13 +3,15 @@
 #include <catch2/catch.hpp>
 
 #include "kitchen_fixture.h"
+#include "scenario/process/grasp_choice.h"
 #include "scenario/process/grasp_fixation.h"
 
 using namespace autoexp::scenario;
 using autoexp::planner::BasePose;
 using autoexp::planner::Pose;
 
-TEST_CASE("process: navigation reaches a goal behind the island; blocked goals fail", "[navigate]") {
+TEST_CASE("process: navigation reaches a goal behind the island; blocked goals fail",
+          "[navigate]") {
   testing::Kitchen k;
   Embodiment& body = *k.body;
   // From the free floor at the origin to the pantry side of the island (concave floor).
@@ -43,7 +45,8 @@ TEST_CASE("process: look points the head camera at a point", "[look]") {
   CHECK(behind.failure == Failure::kManipulationPoseUnreachable);
 }
 
-TEST_CASE("process: unreachable reaches and empty grasps carry their failure classes", "[reach][enclose]") {
+TEST_CASE("process: unreachable reaches and empty grasps carry their failure classes",
+          "[reach][enclose]") {
   testing::Kitchen k;
   Embodiment& body = *k.body;
   const int left = body.arm("left");
@@ -67,7 +70,8 @@ TEST_CASE("process: unreachable reaches and empty grasps carry their failure cla
   CHECK(json["motion"] == "success");
 }
 
-TEST_CASE("process: a held cup that slips during transport is reported as object-lost", "[monitor]") {
+TEST_CASE("process: a held cup that slips during transport is reported as object-lost",
+          "[monitor]") {
   // The world's grasp fixation is used when it is wired in (here: a recording stand-in that
   // welds the way scenario::World::attach does).
   std::vector<std::string> calls;
@@ -128,4 +132,41 @@ TEST_CASE("process: the same seed replays the same motions bit for bit", "[deter
   const auto a = run(21);
   const auto b = run(21);
   CHECK(a == b);
+}
+
+TEST_CASE("process: knowledge-base grasps become grasp frames facing away from the robot",
+          "[grasp]") {
+  const KnowledgeBase kb = KnowledgeBase::load(KnowledgeBase::default_dir());
+  const Grasp* side = nullptr;
+  const Grasp* top = nullptr;
+  for (const Grasp& g : kb.grasps("cup")) {
+    if (g.name == "side") side = &g;
+    if (g.name == "top") top = &g;
+  }
+  REQUIRE(side != nullptr);
+  REQUIRE(top != nullptr);
+  CHECK(grasp_frames(*side).size() == 1);
+  CHECK(grasp_frames(*top).size() == 8);  // symmetry 0: any rotation about z, every 45 degrees
+  // Cup turned a quarter (handle along world +y), robot south of it: the side grasp approaches
+  // along +y; tipped down, its approach points below the horizon.
+  const Pose cup = autoexp::planner::make_pose_rpy({0.5, 2.0, 0.86}, 0, 0, M_PI / 2);
+  const Pose level = choose_grasp_frame(*side, cup, Eigen::Vector3d(0.5, 1.3, 0.0));
+  const Eigen::Vector3d approach = (cup * level).linear().col(0);
+  CHECK(approach.isApprox(Eigen::Vector3d(0, 1, 0), 1e-9));
+  const Pose tipped = choose_grasp_frame(*side, cup, Eigen::Vector3d(0.5, 1.3, 0.0), 0.5);
+  CHECK((cup * tipped).linear().col(0).z() == Approx(-std::sin(0.5)));
+  CHECK((cup * tipped).translation().z() == Approx(0.86 + 0.05));
+  // The top grasp of the symmetric variants that faces away from a robot in the west.
+  const Pose from_west = choose_grasp_frame(*top, cup, Eigen::Vector3d(-1.0, 2.0, 0.0));
+  CHECK((cup * from_west).linear().col(0).z() == Approx(-1.0));
+  // Every frame is a proper rotation, also for a hand-made grasp whose axes are slightly off.
+  Grasp skew = *side;
+  skew.closing = {0.0005, 1.0, 0.0};
+  for (const Pose& f : grasp_frames(skew)) {
+    CHECK((f.linear().transpose() * f.linear()).isIdentity(1e-12));
+    CHECK(f.linear().determinant() == Approx(1.0));
+  }
+  // A robot straight above the object: no preferred side, still a valid frame (the first).
+  const Pose above = choose_grasp_frame(*top, cup, cup.translation());
+  CHECK(above.isApprox(grasp_frames(*top).front(), 1e-12));
 }
