@@ -10,6 +10,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -120,13 +121,34 @@ ArmPlanResult ArmPlanner::plan_to_joints(int arm, const Eigen::VectorXd& start,
   si->setStateValidityCheckingResolution(options.resolution);
   si->setup();
 
+  // A start just outside a limit is planned from the nearest point inside; the path still
+  // begins at the real start (a step of at most limit_tolerance per joint).
+  Eigen::VectorXd inside = start;
+  for (unsigned j = 0; j < n; ++j) {
+    const double lower = a.joints[j].lower;
+    const double upper = a.joints[j].upper;
+    if (start[j] < lower - options.limit_tolerance || start[j] > upper + options.limit_tolerance ||
+        goal[j] < lower || goal[j] > upper) {
+      const bool bad_start =
+          start[j] < lower - options.limit_tolerance || start[j] > upper + options.limit_tolerance;
+      result.status = MotionStatus::kPlanningFailed;
+      result.detail = fmt::format("{} joint {} at {:.4f} is outside its limits [{:.4f}, {:.4f}]",
+                                  bad_start ? "start" : "goal", j, bad_start ? start[j] : goal[j],
+                                  lower, upper);
+      result.checks = scene_.check_count() - checks_before;
+      return result;
+    }
+    inside[j] = std::clamp(start[j], lower, upper);
+  }
+  const bool clamped = inside != start;
   ob::ScopedState<ob::RealVectorStateSpace> s(space);
   ob::ScopedState<ob::RealVectorStateSpace> g(space);
   for (unsigned j = 0; j < n; ++j) {
-    s[j] = start[j];
+    s[j] = inside[j];
     g[j] = goal[j];
   }
   auto finish = [&](const std::vector<const ob::State*>& states) {
+    if (clamped) result.path.waypoints.push_back(start);
     for (const ob::State* state : states) {
       const auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
       Eigen::VectorXd w(n);

@@ -26,6 +26,10 @@ struct ArmPlannerOptions {
   bool workspace_split = false;     ///< keep the arm on its own side of the base (thesis 6.2.2)
   double split_margin = 0.02;       ///< m an arm's links may cross the base's x-z plane
   std::uint64_t seed = 1;           ///< sampling and shortcut seed
+  /// rad (m for slides) a start may lie beyond a joint limit (physics' soft limits let joints
+  /// settle slightly outside); it is planned from the nearest point inside. Further out:
+  /// planning-failed.
+  double limit_tolerance = 0.05;
 };
 
 /// Settings of Cartesian straight-line motions.

@@ -1,17 +1,18 @@
-// Pick-and-place in the full kitchen: cup from the sink counter to the meal table.
+// Pick-and-place in the full kitchen (scenario::World): cup from the sink counter to the meal
+// table.
 #include "scenario/process/pickplace_demo.h"
 
 #include <cmath>
 
 #include "autoexp/build_info.h"
-#include "planner/mujoco_ptr.h"
 #include "scenario/knowledge/knowledge.h"
 #include "scenario/process/embodiment.h"
 #include "scenario/process/grasp_choice.h"
 #include "scenario/process/snapshot.h"
+#include "scenario/world/scene.h"
+#include "scenario/world/world.h"
 
 namespace autoexp::scenario {
-using planner::Pose;
 
 namespace {
 
@@ -32,31 +33,42 @@ SnapshotView kitchen_view() {
 }  // namespace
 
 PickPlaceDemoResult run_pickplace_demo(const PickPlaceDemoOptions& options) {
-  const std::string model_path = options.model.empty()
-                                     ? std::string(kSourceDir) + "/scenario/models/kitchen.xml"
-                                     : options.model;
   const std::string robot_path = options.robot.empty()
                                      ? std::string(kSourceDir) + "/scenario/process/pr2_robot.yaml"
                                      : options.robot;
-  planner::ModelPtr model = planner::load_model(model_path);
-  planner::DataPtr data = planner::make_data(model.get());
   const planner::RobotConfig robot = planner::load_robot_config(robot_path);
-  mjModel* m = model.get();
-  mjData* d = data.get();
+  const KnowledgeBase kb = KnowledgeBase::load(KnowledgeBase::default_dir());
 
-  // Scene set-up: the cup stands on the sink counter, the arms are parked.
-  const int cup_body = planner::require_id(m, mjOBJ_BODY, options.object, "demo object");
-  const int cup_qpos = m->jnt_qposadr[m->body_jntadr[cup_body]];
-  // Handle pointing away from the robot (+y), which will stand south of the counter.
-  const Pose cup_start = planner::make_pose_rpy(Eigen::Vector3d(0.55, 2.05, 0.861), 0, 0, M_PI / 2);
-  planner::pose_to_mj(cup_start, d->qpos + cup_qpos, d->qpos + cup_qpos + 3);
-  {
-    const planner::RobotModel r(m, robot);
-    for (int a = 0; a < r.arm_count(); ++a) r.set_arm_positions(d, a, r.arm(a).park);
+  // The world's default scene (one object of each type at a usual place, the robot at the
+  // origin with its arms parked), except that the cup stands on the sink counter with its
+  // handle pointing away from the robot (+y), which will stand south of the counter.
+  SceneSpec spec = default_scene_spec();
+  bool found = false;
+  for (ObjectInstance& o : spec.objects) {
+    if (o.name != options.object) continue;
+    o.location = "sink_area";
+    o.position = {0.55, 2.05, 0.861};
+    o.yaw = M_PI / 2;
+    found = true;
   }
-  mj_forward(m, d);
+  if (!found) throw std::runtime_error("demo object '" + options.object + "' is not in the scene");
+  World::Options world_options;
+  if (!options.models_dir.empty()) world_options.models_dir = options.models_dir;
+  World world(kb, spec, world_options);
+  mjModel* m = world.model();
+  mjData* d = world.data();
 
-  Embodiment body(planner::Physics{m, d, {}}, robot, options.seed);
+  // The embodiment steps the world (gravity counterbalance, sleeping objects) and fixes grasped
+  // objects through the world's grasp fixation, so that World::attached() knows what is held.
+  auto world_arm = [&robot](int a) {
+    return robot.arms.at(static_cast<std::size_t>(a)).name == "left" ? Arm::kLeft : Arm::kRight;
+  };
+  planner::Physics physics(m, d, [&world] { world.step(); });
+  physics.attach = [&](int a, const std::string& object) {
+    return world.object_index(object) >= 0 && world.attach(world_arm(a), object, true);
+  };
+  physics.detach = [&](int a) { world.detach(world_arm(a)); };
+  Embodiment body(physics, robot, options.seed);
   body.controller().wait(0.5);
   PickPlaceDemoResult result;
   std::unique_ptr<Snapshotter> camera;
@@ -72,15 +84,14 @@ PickPlaceDemoResult run_pickplace_demo(const PickPlaceDemoOptions& options) {
   body.scene().add_object(options.object, body.true_pose(options.object));
   // The knowledge base's side grasp of a cup, the variant approaching from the robot's side,
   // tipped 0.5 rad down so that the forearm clears the counter edge.
-  const KnowledgeBase kb = KnowledgeBase::load(KnowledgeBase::default_dir());
   const Grasp* side = nullptr;
   const std::string type = options.object.substr(0, options.object.rfind('_'));
   for (const Grasp& g : kb.grasps(type))
     if (g.name == "side") side = &g;
   if (side == nullptr) throw std::runtime_error("knowledge base: " + type + " has no 'side' grasp");
-  const Pose cup_now = body.true_pose(options.object);
+  const planner::Pose cup_now = body.true_pose(options.object);
   const planner::BasePose stand{0.75, 1.38, M_PI / 2};
-  const Pose object_to_grasp =
+  const planner::Pose object_to_grasp =
       choose_grasp_frame(*side, cup_now, Eigen::Vector3d(stand.x, stand.y, 0.0), 0.5);
 
   bool ok = run(body.navigate(stand));
@@ -94,8 +105,10 @@ PickPlaceDemoResult run_pickplace_demo(const PickPlaceDemoOptions& options) {
     const planner::BasePose carry_end = body.robot().base_pose(d);
     result.carried_distance = std::hypot(carry_end.x - carry_start.x, carry_end.y - carry_start.y);
     result.in_hand_displacement = body.in_hand_displacement(left);
+    result.world_fixation = world.attached(world_arm(left)) == options.object;
   }
-  const Pose target = planner::make_pose_rpy(Eigen::Vector3d(1.55, -1.55, 0.741), 0, 0, 0.0);
+  const planner::Pose target =
+      planner::make_pose_rpy(Eigen::Vector3d(1.55, -1.55, 0.741), 0, 0, 0.0);
   ok = ok && run(body.look_at(target.translation()));
   if (ok)
     result.in_hand_displacement =
@@ -103,9 +116,10 @@ PickPlaceDemoResult run_pickplace_demo(const PickPlaceDemoOptions& options) {
   ok = ok && run(body.put_down(left, target));
   body.controller().wait(0.5);
 
-  const Pose placed = body.true_pose(options.object);
+  const planner::Pose placed = body.true_pose(options.object);
   result.placement_error = (placed.translation() - target.translation()).norm();
   result.tilt = std::acos(std::clamp(placed.linear()(2, 2), -1.0, 1.0));
+  result.world_fixation = result.world_fixation && !world.attached(world_arm(left));
   result.success = ok;
   result.outcomes = body.log();
   result.simulated_time = d->time;

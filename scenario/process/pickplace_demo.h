@@ -1,6 +1,6 @@
-// The pick-up-cup → carry → put-down-on-table demonstration in the full kitchen
-// (scenario/models/kitchen.xml): the process modules in sequence, with before/after
-// pictures, as run by the pickplace-demo program and its test.
+// The pick-up-cup → carry → put-down-on-table demonstration in the full kitchen (a
+// scenario::World of the default scene, cup moved to the sink counter): the process modules in
+// sequence, with before/after pictures, as run by the pickplace-demo program and its test.
 #pragma once
 
 #include <cstdint>
@@ -13,7 +13,7 @@ namespace autoexp::scenario {
 
 /// Inputs of the demo.
 struct PickPlaceDemoOptions {
-  std::string model;       ///< kitchen MJCF (default: scenario/models/kitchen.xml)
+  std::string models_dir;  ///< folder of kitchen.xml and robot.xml (default: scenario/models)
   std::string robot;       ///< robot YAML (default: scenario/process/pr2_robot.yaml)
   std::string before_png;  ///< picture before the pick (empty = none)
   std::string after_png;   ///< picture after the put-down (empty = none)
@@ -30,6 +30,9 @@ struct PickPlaceDemoResult {
   double placement_error = 0.0;       ///< m from the target put-down pose
   double tilt = 0.0;                  ///< rad between the cup's axis and vertical at the end
   double simulated_time = 0.0;        ///< s
+  /// The world's grasp fixation held the object on the way (World::attached named it after
+  /// the drive) and let go of it after the put-down.
+  bool world_fixation = false;
 };
 
 /// Runs the demo; throws std::runtime_error for unreadable inputs, never for robot failures

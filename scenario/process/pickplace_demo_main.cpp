@@ -10,7 +10,8 @@
 int main(int argc, char** argv) {
   CLI::App app{"Pick up a cup, carry it across the kitchen and put it down on the table"};
   autoexp::scenario::PickPlaceDemoOptions options;
-  app.add_option("--model", options.model, "kitchen MJCF (default scenario/models/kitchen.xml)");
+  app.add_option("--models", options.models_dir,
+                 "folder of kitchen.xml and robot.xml (default scenario/models)");
   app.add_option("--robot", options.robot, "robot YAML (default scenario/process/pr2_robot.yaml)");
   app.add_option("--before", options.before_png, "PNG written before the pick");
   app.add_option("--after", options.after_png, "PNG written after the put-down");

@@ -105,6 +105,44 @@ TEST_CASE("planner: arm planning failures carry the thesis classes", "[arm]") {
          starved.status == MotionStatus::kPlanningFailed));
 }
 
+TEST_CASE("planner: a start just beyond a joint limit is planned from, one far beyond is not",
+          "[arm]") {
+  CounterScene s;
+  // Physics settles joints slightly outside their limits; push the parked arm's joint that is
+  // nearest a limit 2 cm (rad) beyond it.
+  const ArmModel& a = s.scene.robot().arm(0);
+  const Eigen::VectorXd park = s.park(0);
+  std::size_t nearest = 0;
+  double gap = 1e9;
+  bool at_lower = true;
+  for (std::size_t j = 0; j < a.joints.size(); ++j) {
+    const double lo = park[static_cast<Eigen::Index>(j)] - a.joints[j].lower;
+    const double hi = a.joints[j].upper - park[static_cast<Eigen::Index>(j)];
+    if (std::min(lo, hi) < gap) {
+      gap = std::min(lo, hi);
+      nearest = j;
+      at_lower = lo <= hi;
+    }
+  }
+  auto beyond = [&](double by) {
+    Eigen::VectorXd q = park;
+    q[static_cast<Eigen::Index>(nearest)] =
+        at_lower ? a.joints[nearest].lower - by : a.joints[nearest].upper + by;
+    return q;
+  };
+  const Eigen::VectorXd start = beyond(0.02);
+  const ArmPlanResult r = s.planner.plan_to_joints(0, start, park);
+  INFO(r.detail);
+  REQUIRE(r.status == MotionStatus::kSuccess);
+  CHECK(r.path.waypoints.front() == start);  // the path begins where the arm really is
+  const auto& second = r.path.waypoints.at(1);
+  CHECK(second[static_cast<Eigen::Index>(nearest)] ==
+        Approx(at_lower ? a.joints[nearest].lower : a.joints[nearest].upper));
+  const ArmPlanResult far = s.planner.plan_to_joints(0, beyond(0.2), park);
+  CHECK(far.status == MotionStatus::kPlanningFailed);
+  CHECK_THAT(far.detail, Catch::Contains("start joint") && Catch::Contains("outside its limits"));
+}
+
 TEST_CASE("planner: Cartesian lines keep the TCP on the segment and respect collisions", "[arm]") {
   CounterScene s;
   IkSolver& ik = s.planner.ik();
