@@ -3,13 +3,15 @@
 #include <catch2/catch.hpp>
 
 #include "kitchen_fixture.h"
+#include "scenario/process/grasp_choice.h"
 #include "scenario/process/grasp_fixation.h"
 
 using namespace autoexp::scenario;
 using autoexp::planner::BasePose;
 using autoexp::planner::Pose;
 
-TEST_CASE("navigation reaches a goal behind the island; blocked goals fail", "[navigate]") {
+TEST_CASE("process: navigation reaches a goal behind the island; blocked goals fail",
+          "[navigate]") {
   testing::Kitchen k;
   Embodiment& body = *k.body;
   // From the free floor at the origin to the pantry side of the island (concave floor).
@@ -27,7 +29,7 @@ TEST_CASE("navigation reaches a goal behind the island; blocked goals fail", "[n
   CHECK(std::hypot(still.x - at.x, still.y - at.y) < 0.01);  // nothing moved
 }
 
-TEST_CASE("look points the head camera at a point", "[look]") {
+TEST_CASE("process: look points the head camera at a point", "[look]") {
   testing::Kitchen k;
   Embodiment& body = *k.body;
   const Eigen::Vector3d target(1.5, -1.0, 0.75);
@@ -43,7 +45,8 @@ TEST_CASE("look points the head camera at a point", "[look]") {
   CHECK(behind.failure == Failure::kManipulationPoseUnreachable);
 }
 
-TEST_CASE("unreachable reaches and empty grasps carry their failure classes", "[reach][enclose]") {
+TEST_CASE("process: unreachable reaches and empty grasps carry their failure classes",
+          "[reach][enclose]") {
   testing::Kitchen k;
   Embodiment& body = *k.body;
   const int left = body.arm("left");
@@ -67,8 +70,22 @@ TEST_CASE("unreachable reaches and empty grasps carry their failure classes", "[
   CHECK(json["motion"] == "success");
 }
 
-TEST_CASE("a held cup that slips during transport is reported as object-lost", "[monitor]") {
-  testing::Kitchen k;
+TEST_CASE("process: a held cup that slips during transport is reported as object-lost",
+          "[monitor]") {
+  // The world's grasp fixation is used when it is wired in (here: a recording stand-in that
+  // welds the way scenario::World::attach does).
+  std::vector<std::string> calls;
+  autoexp::planner::Physics hooks;
+  testing::Kitchen* kitchen = nullptr;
+  hooks.attach = [&](int arm, const std::string& body) {
+    calls.push_back("attach " + std::to_string(arm) + " " + body);
+    const int id = mj_name2id(kitchen->model.get(), mjOBJ_BODY, body.c_str());
+    weld_to_hand(kitchen->model.get(), kitchen->data.get(), kitchen->body->robot().arm(arm), id);
+    return true;
+  };
+  hooks.detach = [&](int arm) { calls.push_back("detach " + std::to_string(arm)); };
+  testing::Kitchen k(1, hooks);
+  kitchen = &k;
   Embodiment& body = *k.body;
   const int left = body.arm("left");
   // Put the cup between the open fingers and enclose it.
@@ -95,4 +112,61 @@ TEST_CASE("a held cup that slips during transport is reported as object-lost", "
   INFO(to_json(lost).dump());
   CHECK(lost.failure == Failure::kObjectLost);
   CHECK_THAT(lost.detail, Catch::Contains("cup_0"));
+  REQUIRE(calls.size() == 1);
+  CHECK(calls[0] == "attach 0 cup_0");
+  body.release(left);
+  CHECK(calls.back() == "detach 0");
+}
+
+TEST_CASE("process: the same seed replays the same motions bit for bit", "[determinism]") {
+  auto run = [](std::uint64_t seed) {
+    testing::Kitchen k(seed);
+    Embodiment& body = *k.body;
+    REQUIRE(body.navigate({0.4, 0.9, 1.2}).ok());
+    const Outcome reach = body.reach(
+        body.arm("right"), autoexp::planner::make_pose_rpy({0.76, 1.41, 0.95}, 0, 0.3, 1.2));
+    INFO(to_json(reach).dump());
+    REQUIRE(reach.ok());
+    return std::vector<double>(k.data->qpos, k.data->qpos + k.model->nq);
+  };
+  const auto a = run(21);
+  const auto b = run(21);
+  CHECK(a == b);
+}
+
+TEST_CASE("process: knowledge-base grasps become grasp frames facing away from the robot",
+          "[grasp]") {
+  const KnowledgeBase kb = KnowledgeBase::load(KnowledgeBase::default_dir());
+  const Grasp* side = nullptr;
+  const Grasp* top = nullptr;
+  for (const Grasp& g : kb.grasps("cup")) {
+    if (g.name == "side") side = &g;
+    if (g.name == "top") top = &g;
+  }
+  REQUIRE(side != nullptr);
+  REQUIRE(top != nullptr);
+  CHECK(grasp_frames(*side).size() == 1);
+  CHECK(grasp_frames(*top).size() == 8);  // symmetry 0: any rotation about z, every 45 degrees
+  // Cup turned a quarter (handle along world +y), robot south of it: the side grasp approaches
+  // along +y; tipped down, its approach points below the horizon.
+  const Pose cup = autoexp::planner::make_pose_rpy({0.5, 2.0, 0.86}, 0, 0, M_PI / 2);
+  const Pose level = choose_grasp_frame(*side, cup, Eigen::Vector3d(0.5, 1.3, 0.0));
+  const Eigen::Vector3d approach = (cup * level).linear().col(0);
+  CHECK(approach.isApprox(Eigen::Vector3d(0, 1, 0), 1e-9));
+  const Pose tipped = choose_grasp_frame(*side, cup, Eigen::Vector3d(0.5, 1.3, 0.0), 0.5);
+  CHECK((cup * tipped).linear().col(0).z() == Approx(-std::sin(0.5)));
+  CHECK((cup * tipped).translation().z() == Approx(0.86 + 0.05));
+  // The top grasp of the symmetric variants that faces away from a robot in the west.
+  const Pose from_west = choose_grasp_frame(*top, cup, Eigen::Vector3d(-1.0, 2.0, 0.0));
+  CHECK((cup * from_west).linear().col(0).z() == Approx(-1.0));
+  // Every frame is a proper rotation, also for a hand-made grasp whose axes are slightly off.
+  Grasp skew = *side;
+  skew.closing = {0.0005, 1.0, 0.0};
+  for (const Pose& f : grasp_frames(skew)) {
+    CHECK((f.linear().transpose() * f.linear()).isIdentity(1e-12));
+    CHECK(f.linear().determinant() == Approx(1.0));
+  }
+  // A robot straight above the object: no preferred side, still a valid frame (the first).
+  const Pose above = choose_grasp_frame(*top, cup, cup.translation());
+  CHECK(above.isApprox(grasp_frames(*top).front(), 1e-12));
 }
