@@ -72,6 +72,8 @@ class World {
   /// gravity compensation of the robot (qfrc_applied), waking objects something approaches,
   /// putting resting objects to sleep, mj_step. Between calls the model is unmodified (sleeping
   /// objects' contacts are switched off only inside the step), so copies of it are complete.
+  /// Stepping with mj_step directly is safe (objects then simply never sleep): when the time
+  /// moved since the last step(), every object is woken first.
   void step(int steps = 1);
 
   // --- objects ---
@@ -133,6 +135,8 @@ class World {
  private:
   struct ObjectState {
     int body = -1;
+    Vec3 centre{};  // bounding sphere of the collision geoms, in the body frame
+    double radius = 0;
     int qpos = -1, dof = -1;
     std::vector<int> geoms;  // collision geoms and their collision bits
     std::vector<int> contype, conaffinity;
@@ -144,6 +148,7 @@ class World {
   void set_initial_state();
   void check_interpenetration() const;
   void update_sleep();
+  void update_robot_sphere();
   bool near_active_geometry(const ObjectState& o, double margin) const;
   int joint_id(const std::string& joint) const;
   int site_id(const std::string& site) const;
@@ -154,11 +159,14 @@ class World {
   internal::ModelPtr model_;
   internal::DataPtr data_;
   std::vector<ObjectState> state_;
-  std::vector<int> robot_dofs_;          // torso, head, arms (gravity compensation)
-  std::vector<int> robot_geoms_;         // collision geoms of the robot
+  std::vector<int> robot_dofs_;   // torso, head, arms (gravity compensation)
+  std::vector<int> robot_geoms_;  // collision geoms of the robot
+  Vec3 robot_centre_{};           // bounding sphere of the robot's geoms (world)
+  double robot_radius_ = 0;
   std::vector<int> articulated_joints_;  // container joints (moving furniture wakes objects)
   std::array<int, 2> grasp_eq_{-1, -1};
   std::array<int, 2> attached_{-1, -1};  // object index per arm
+  double last_step_time_ = -1;           // d->time after the last step() (detects raw mj_step)
 };
 
 }  // namespace autoexp::scenario
