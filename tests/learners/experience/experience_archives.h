@@ -83,7 +83,8 @@ inline void write_fetch_archive(const std::filesystem::path& file, int episodes,
 /// (else the counter), plates in the drawer with 0.7 (else the cupboard). Each grasp stands
 /// at a random distance in [0.3, 1.1) m and direction in (−π, π]; it succeeds when the
 /// distance is within [0.5, 0.8] and |direction − preferred| < 0.8 rad (cupboard: 0,
-/// drawer: π/2, counter: −π/2). A failed grasp is caught by a WithFailureHandling context
+/// drawer: π/2, counter: −π/2) — and, for plates, only with a side grasp (arm and grasp
+/// type are drawn at random, annotated as RTPs "arm" and "grasp-type"). A failed grasp is caught by a WithFailureHandling context
 /// and retried from a new pose ("next-base-pose"), at most 3 times.
 inline void write_tablesetting_archive(const std::filesystem::path& file, int episodes,
                                        std::uint64_t seed) {
@@ -131,12 +132,16 @@ inline void write_tablesetting_archive(const std::filesystem::path& file, int ep
         fetch.rtp("robot-object-distance", distance)
             .rtp("robot-object-angle", angle)
             .rtp("base-yaw-offset", rng.uniform(-0.2, 0.2));
+        const std::string arm = rng.bernoulli(0.5) ? "left" : "right";
+        const std::string grasp = rng.bernoulli(0.5) ? "top" : "side";
         auto pick = handling.child("PickingUpAnObject");
         pick.rtp("object-type", type).rtp("location", at).rtp("robot-object-distance", 0.0);
+        pick.rtp("arm", arm).rtp("grasp-type", grasp);
         now += 3;
         double diff = std::fabs(angle - preferred(at));
         if (diff > kPi) diff = 2 * kPi - diff;
-        grasped = distance >= 0.5 && distance <= 0.8 && diff < 0.8;
+        grasped = distance >= 0.5 && distance <= 0.8 && diff < 0.8 &&
+                  !(type == "plate" && grasp == "top");
         if (grasped) {
           pick.succeed();
         } else {
