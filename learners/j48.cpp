@@ -108,7 +108,7 @@ J48 J48::train(const Dataset& data, const J48Options& options) {
       all.rows = rows;
       all.weights.resize(rows.size());
       for (std::size_t i = 0; i < rows.size(); ++i) all.weights[i] = data.weight(rows[i]);
-      prune_tree(context, *root, all, options.confidence, options.subtree_raising);
+      prune_tree(context, *root, all, options.confidence, options.subtree_raising, options.threads);
     }
   } else {
     // Weka's PruneableClassifierTree: stratify, grow on all folds but the last, prune on it.

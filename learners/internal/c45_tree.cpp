@@ -1,9 +1,12 @@
 // Growing, collapsing, pruning, evaluating and printing C4.5 trees the way Weka 3.6 does.
 #include "learners/internal/c45_tree.h"
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <exception>
 #include <memory>
+#include <thread>
 
 #include "learners/internal/task_pool.h"
 #include "learners/internal/weka_text.h"
@@ -218,13 +221,45 @@ void new_distribution(const C45Context& ctx, C45Node& node, const InstanceSet& d
 
 }  // namespace
 
-void prune_tree(const C45Context& ctx, C45Node& node, const InstanceSet& data, float cf,
-                bool raise) {
+void prune_tree(const C45Context& ctx, C45Node& node, const InstanceSet& data, float cf, bool raise,
+                int threads) {
   if (node.is_leaf) return;
   {
     const std::vector<InstanceSet> parts = split_instances(ctx, node.model, data);
-    for (std::size_t i = 0; i < node.children.size(); ++i) {
-      prune_tree(ctx, node.children[i], parts[i], cf, raise);
+    if (threads > 1 && node.children.size() > 1 && data.size() >= kParallelTaskSize) {
+      // Fork: the children split into two groups of about equal size; each group is pruned
+      // with half of the threads.
+      std::vector<std::size_t> order(node.children.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::sort(order.begin(), order.end(),
+                [&](std::size_t a, std::size_t b) { return parts[a].size() > parts[b].size(); });
+      std::vector<std::size_t> group[2];
+      std::size_t load[2] = {0, 0};
+      for (std::size_t i : order) {
+        const int g = load[0] <= load[1] ? 0 : 1;
+        group[g].push_back(i);
+        load[g] += parts[i].size();
+      }
+      const int second = threads / 2;
+      auto run = [&](int g, int budget) {
+        for (std::size_t i : group[g])
+          prune_tree(ctx, node.children[i], parts[i], cf, raise, budget);
+      };
+      std::exception_ptr error;
+      std::thread helper([&] {
+        try {
+          run(1, second);
+        } catch (...) {
+          error = std::current_exception();
+        }
+      });
+      run(0, threads - second);
+      helper.join();
+      if (error) std::rethrow_exception(error);
+    } else {
+      for (std::size_t i = 0; i < node.children.size(); ++i) {
+        prune_tree(ctx, node.children[i], parts[i], cf, raise, 1);
+      }
     }
   }
   const int largest = node.model.distribution.max_bag();
@@ -243,7 +278,7 @@ void prune_tree(const C45Context& ctx, C45Node& node, const InstanceSet& data, f
     node.model = std::move(branch.model);
     node.is_leaf = branch.is_leaf;
     new_distribution(ctx, node, data);
-    prune_tree(ctx, node, data, cf, raise);
+    prune_tree(ctx, node, data, cf, raise, threads);
   }
 }
 

@@ -37,9 +37,10 @@ void grow_tree_with_test(const C45Context& context, C45Node& node, SortedSet tra
 void collapse_tree(C45Node& node);
 
 /// Weka's C4.5 pruning with confidence `cf` (and subtree raising if `raise`), given the
-/// node's training instances.
+/// node's training instances. Sibling subtrees are pruned on up to `threads` threads (the
+/// result does not depend on it).
 void prune_tree(const C45Context& context, C45Node& node, const InstanceSet& data, float cf,
-                bool raise);
+                bool raise, int threads = 1);
 
 /// Weka's reduced-error pruning on the pruning-set counts stored in the nodes.
 void reduced_error_prune(C45Node& node);
