@@ -132,11 +132,38 @@ AttributeSplit nominal_class_split(const Dataset& data, int att, const std::vect
     s.dist[1] = current[1];
     double current_split = data.value(idx[0], att);
     double best = -DBL_MAX;
+    // The gain at each threshold is Weka's gain(current, prior); the n·ln(n) terms of the
+    // cells are cached and refreshed only for the classes that moved, then summed in
+    // ContingencyTables' order, so the values are the same.
+    std::vector<double> cell_ln[2] = {std::vector<double>(classes, 0.0),
+                                      std::vector<double>(classes, 0.0)};
+    for (int k = 0; k < classes; ++k) cell_ln[1][k] = ln_func(current[1][k]);
+    std::vector<char> dirty(classes, 0);
+    auto cached_gain = [&] {
+      for (int k = 0; k < classes; ++k) {
+        if (!dirty[k]) continue;
+        dirty[k] = 0;
+        cell_ln[0][k] = ln_func(current[0][k]);
+        cell_ln[1][k] = ln_func(current[1][k]);
+      }
+      double value = 0, total = 0;
+      for (int r = 0; r < 2; ++r) {
+        double row = 0;
+        for (int k = 0; k < classes; ++k) {
+          value = value + cell_ln[r][k];
+          row += current[r][k];
+        }
+        value = value - ln_func(row);
+        total += row;
+      }
+      const double conditional = eq(total, 0) ? 0.0 : -value / (total * kLn2);
+      return prior - conditional;
+    };
     for (i = 0; i < idx.size(); ++i) {
       const double v = data.value(idx[i], att);
       if (is_missing(v)) break;
       if (v > current_split) {
-        const double value = gain(current, prior);
+        const double value = cached_gain();
         if (value > best) {
           best = value;
           s.split_point = (v + current_split) / 2.0;
@@ -147,6 +174,7 @@ AttributeSplit nominal_class_split(const Dataset& data, int att, const std::vect
       current_split = v;
       current[0][klass(i)] += w[i];
       current[1][klass(i)] -= w[i];
+      dirty[klass(i)] = 1;
     }
   }
   // Proportions, then spread the missing values.
