@@ -2,6 +2,7 @@
 // table as ARFF, with our printed trees, for compare_weka.sh), and the MMVG fit time.
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <string>
 
@@ -24,6 +25,13 @@ double seconds(F&& f) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// CPU seconds of the process (less disturbed by other jobs on a shared machine than wall time).
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 void write(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
@@ -42,6 +50,7 @@ int main(int argc, char** argv) {
   std::string out_dir;
   bool skip_trees = false;
   bool skip_mmvg = false;
+  bool skip_reptree = false;
   app.add_option("--rows", rows, "rows of the tree benchmark table");
   app.add_option("--missing", missing, "fraction of missing values per attribute");
   app.add_option("--seed", seed, "generator seed");
@@ -51,6 +60,7 @@ int main(int argc, char** argv) {
   app.add_option("--points", points, "MMVG points");
   app.add_flag("--skip-trees", skip_trees, "only the MMVG benchmark");
   app.add_flag("--skip-mmvg", skip_mmvg, "only the tree benchmarks");
+  app.add_flag("--skip-reptree", skip_reptree, "no REPTree benchmark");
   CLI11_PARSE(app, argc, argv);
 
   // MMVG: 4-D points (x, y, theta as an angle, a fourth linear parameter), kmax 10.
@@ -76,22 +86,31 @@ int main(int argc, char** argv) {
               data.num_rows(), data.num_attributes(), missing * 100, generate);
   if (!out_dir.empty()) write_arff_file(data, out_dir + "/bench.arff");
 
-  double best_j48 = 1e300, best_rep = 1e300;
+  double best_j48 = 1e300, best_rep = 1e300, cpu_j48 = 1e300, cpu_rep = 1e300;
   J48 j48;
   RepTree rep;
   J48Options j48_options;
   j48_options.threads = threads;
   for (int i = 0; i < repeats; ++i) {
+    double cpu = cpu_seconds();
     best_j48 = std::min(best_j48, seconds([&] { j48 = J48::train(data, j48_options); }));
+    cpu_j48 = std::min(cpu_j48, cpu_seconds() - cpu);
+    if (skip_reptree) continue;
+    cpu = cpu_seconds();
     best_rep = std::min(best_rep, seconds([&] { rep = RepTree::train(data); }));
+    cpu_rep = std::min(cpu_rep, cpu_seconds() - cpu);
   }
-  std::printf("J48 (-C 0.25 -M 2, %d thread%s): %.3f s (best of %d), %d leaves, size %d\n", threads,
-              threads == 1 ? "" : "s", best_j48, repeats, j48.num_leaves(), j48.num_nodes());
-  std::printf("REPTree (defaults): %.3f s (best of %d), size %d\n", best_rep, repeats,
-              rep.num_nodes());
+  std::printf(
+      "J48 (-C 0.25 -M 2, %d thread%s): %.3f s (best of %d; cpu %.3f s), %d leaves, size %d\n",
+      threads, threads == 1 ? "" : "s", best_j48, repeats, cpu_j48, j48.num_leaves(),
+      j48.num_nodes());
+  if (!skip_reptree) {
+    std::printf("REPTree (defaults): %.3f s (best of %d; cpu %.3f s), size %d\n", best_rep, repeats,
+                cpu_rep, rep.num_nodes());
+  }
   if (!out_dir.empty()) {
     write(out_dir + "/ours.j48.txt", j48.to_string());
-    write(out_dir + "/ours.reptree.txt", rep.to_string().substr(1) + "\n");
+    if (!skip_reptree) write(out_dir + "/ours.reptree.txt", rep.to_string().substr(1) + "\n");
   }
   return 0;
 }

@@ -5,6 +5,11 @@
 #include <cfloat>
 #include <cmath>
 
+#include <immintrin.h>
+
+// glibc's vector logarithm (libmvec, 2 lanes; the best variant for the CPU is picked at load).
+extern "C" __m128d _ZGVbN2v_log(__m128d);
+
 namespace autoexp::learners::internal {
 
 double InstanceSet::sum_of_weights() const {
@@ -115,6 +120,14 @@ Distribution leaf_distribution(const C45Context& context, const InstanceSet& set
 }
 
 namespace {
+
+// log_func of two values at once, with glibc's vector log. It can differ from std::log by
+// one unit in the last place (so can Java's Math.log); every comparison of gains is within
+// Weka's 1e-6 tolerance, and the parity tests and the benchmark tree stay identical.
+inline __m128d log_func2(__m128d x) {
+  const __m128d r = _mm_div_pd(_mm_mul_pd(x, _ZGVbN2v_log(x)), _mm_set1_pd(kLn2));
+  return _mm_and_pd(r, _mm_cmpge_pd(x, _mm_set1_pd(1e-6)));
+}
 
 // The outcome of evaluating one attribute at a node.
 struct Candidate {
@@ -259,14 +272,16 @@ Candidate evaluate_numeric(const C45Context& ctx, const SortedSet& set, int attr
     change_lf0.resize(changes.size());
     change_lf1.resize(changes.size());
     for (std::size_t i = 0; i < changes.size(); ++i) {
-      change_lf0[i] = log_func(changes[i].in0);
-      change_lf1[i] = log_func(changes[i].in1);
+      const __m128d r = log_func2(_mm_set_pd(changes[i].in1, changes[i].in0));
+      _mm_storel_pd(&change_lf0[i], r);
+      _mm_storeh_pd(&change_lf1[i], r);
     }
     bag_lf0.resize(groups.size());
     bag_lf1.resize(groups.size());
     for (std::size_t g = 0; g < groups.size(); ++g) {
-      bag_lf0[g] = groups[g].valid ? log_func(groups[g].bag0) : 0.0;
-      bag_lf1[g] = groups[g].valid ? log_func(groups[g].bag1) : 0.0;
+      const __m128d r = log_func2(_mm_set_pd(groups[g].bag1, groups[g].bag0));
+      _mm_storel_pd(&bag_lf0[g], r);
+      _mm_storeh_pd(&bag_lf1[g], r);
     }
     // (3) Entropy and gain per threshold, in order.
     std::size_t c_index = 0;
