@@ -48,6 +48,12 @@ std::vector<std::string> RepTreeOptions::to_weka_args() const {
 
 RepTree RepTree::train(const Dataset& input, const RepTreeOptions& options) {
   const Dataset data = input.without_missing_class();
+  // Weka refuses an empty training set too ("Not enough training instances").
+  if (data.num_rows() == 0) {
+    throw std::invalid_argument(
+        fmt::format("REPTree needs at least one training row with a known class; '{}' has none",
+                    input.header().relation));
+  }
   RepTree model;
   model.header_ = data.header();
   model.options_ = options;
