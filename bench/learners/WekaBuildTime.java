@@ -1,6 +1,7 @@
 // Times one build of Weka's J48 or REPTree (default options) on an ARFF whose last attribute
 // is the class, in a fresh JVM as Weka's command line does: wall time and the CPU time of the
-// building thread (JIT and GC threads excluded), then writes the printed tree to a file.
+// building thread (JIT and GC threads excluded), then writes the printed tree to a file as
+// Weka's command line prints it.
 // Usage: java -cp weka.jar:DIR WekaBuildTime FILE.arff j48|reptree OUT.txt
 import java.io.BufferedReader;
 import java.io.FileReader;
@@ -25,7 +26,7 @@ public class WekaBuildTime {
     cpu = threads.getCurrentThreadCpuTime() - cpu;
     System.out.printf("%s wall %.3f cpu %.3f%n", args[1], wall * 1e-9, cpu * 1e-9);
     FileWriter out = new FileWriter(args[2]);
-    out.write(classifier.toString());
+    out.write(classifier.toString() + "\n");  // as the command line prints it (println)
     out.close();
   }
 }

@@ -71,12 +71,15 @@ int main(int argc, char** argv) {
                                              MmvgDimension::linear("p")};
     MmvgOptions o;
     o.kmax = 10;
-    double best = 1e300;
+    double best = 1e300, best_cpu = 1e300;
     Mmvg model;
-    for (int i = 0; i < repeats; ++i)
+    for (int i = 0; i < repeats; ++i) {
+      const double cpu = cpu_seconds();
       best = std::min(best, seconds([&] { model = Mmvg::fit(rows, dims, o); }));
-    std::printf("MMVG fit: %zu 4-D points, kmax 10: %.3f s (best of %d), k = %d\n", points, best,
-                repeats, model.mixtures()[0].k);
+      best_cpu = std::min(best_cpu, cpu_seconds() - cpu);
+    }
+    std::printf("MMVG fit: %zu 4-D points, kmax 10: %.3f s (best of %d; cpu %.3f s), k = %d\n",
+                points, best, repeats, best_cpu, model.mixtures()[0].k);
   }
   if (skip_trees) return 0;
 

@@ -60,7 +60,7 @@ TEST_CASE("tree --test prints Weka's test-set error", "[cli][tree]") {
   CHECK(run_tree_command(c) == "\n" + weka_cli("segment.j48.test.txt"));
 }
 
-TEST_CASE("tree prints the model and predictions; --save and --model round-trip", "[cli][tree]") {
+TEST_CASE("tree prints the model and predictions, --save and --model round-trip", "[cli][tree]") {
   TreeCommand c;
   c.arff = arff("labor");
   CHECK(run_tree_command(c) == read_text(testdata() / "weka-3.6.14" / "j48" / "labor.tree.txt"));
