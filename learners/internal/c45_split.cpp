@@ -7,8 +7,10 @@
 
 #include <immintrin.h>
 
-// glibc's vector logarithm (libmvec, 2 lanes; the best variant for the CPU is picked at load).
+// glibc's vector logarithms (libmvec): 2 lanes (SSE; the variant for the CPU is picked at
+// load) and 4 lanes (AVX2).
 extern "C" __m128d _ZGVbN2v_log(__m128d);
+extern "C" __attribute__((target("avx2"))) __m256d _ZGVdN4v_log(__m256d);
 
 namespace autoexp::learners::internal {
 
@@ -121,12 +123,32 @@ Distribution leaf_distribution(const C45Context& context, const InstanceSet& set
 
 namespace {
 
-// log_func of two values at once, with glibc's vector log. It can differ from std::log by
-// one unit in the last place (so can Java's Math.log); every comparison of gains is within
-// Weka's 1e-6 tolerance, and the parity tests and the benchmark tree stay identical.
+// log_func of two values at once, with glibc's vector log. The vector logs can differ from
+// std::log (and from each other) by one unit in the last place, as Java's Math.log can;
+// every comparison of gains is within Weka's 1e-6 tolerance, and the parity tests and the
+// benchmark tree stay identical.
 inline __m128d log_func2(__m128d x) {
   const __m128d r = _mm_div_pd(_mm_mul_pd(x, _ZGVbN2v_log(x)), _mm_set1_pd(kLn2));
   return _mm_and_pd(r, _mm_cmpge_pd(x, _mm_set1_pd(1e-6)));
+}
+
+__attribute__((target("avx2"))) void log_func_avx2(const double* x, double* out, std::size_t n) {
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const __m256d v = _mm256_loadu_pd(x + i);
+    const __m256d r = _mm256_div_pd(_mm256_mul_pd(v, _ZGVdN4v_log(v)), _mm256_set1_pd(kLn2));
+    _mm256_storeu_pd(out + i, _mm256_and_pd(r, _mm256_cmp_pd(v, _mm256_set1_pd(1e-6), _CMP_GE_OQ)));
+  }
+  for (; i < n; ++i) out[i] = log_func(x[i]);
+}
+
+// out[i] = log_func(x[i]) for n values, 4 or 2 at a time.
+void log_func_batch(const double* x, double* out, std::size_t n) {
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) return log_func_avx2(x, out, n);
+  std::size_t i = 0;
+  for (; i + 2 <= n; i += 2) _mm_storeu_pd(out + i, log_func2(_mm_loadu_pd(x + i)));
+  for (; i < n; ++i) out[i] = log_func(x[i]);
 }
 
 // The outcome of evaluating one attribute at a node.
@@ -234,7 +256,9 @@ Candidate evaluate_numeric(const C45Context& ctx, const SortedSet& set, int attr
   constexpr std::size_t kBatch = 256;
   std::vector<Change> changes;
   std::vector<Group> groups;
-  std::vector<double> change_lf0, change_lf1, bag_lf0, bag_lf1;
+  // The arguments of the logarithms and their results: per change in0, in1, then per group
+  // bag0, bag1.
+  std::vector<double> log_in, log_out;
   changes.reserve(kBatch * 2);
   groups.reserve(kBatch);
   std::vector<char> dirty(classes, 0);
@@ -269,33 +293,31 @@ Candidate evaluate_numeric(const C45Context& ctx, const SortedSet& set, int attr
                         static_cast<long>(next) - 1});
     }
     // (2) The logarithms.
-    change_lf0.resize(changes.size());
-    change_lf1.resize(changes.size());
+    const std::size_t bags_at = 2 * changes.size();
+    log_in.resize(bags_at + 2 * groups.size());
+    log_out.resize(log_in.size());
     for (std::size_t i = 0; i < changes.size(); ++i) {
-      const __m128d r = log_func2(_mm_set_pd(changes[i].in1, changes[i].in0));
-      _mm_storel_pd(&change_lf0[i], r);
-      _mm_storeh_pd(&change_lf1[i], r);
+      log_in[2 * i] = changes[i].in0;
+      log_in[2 * i + 1] = changes[i].in1;
     }
-    bag_lf0.resize(groups.size());
-    bag_lf1.resize(groups.size());
     for (std::size_t g = 0; g < groups.size(); ++g) {
-      const __m128d r = log_func2(_mm_set_pd(groups[g].bag1, groups[g].bag0));
-      _mm_storel_pd(&bag_lf0[g], r);
-      _mm_storeh_pd(&bag_lf1[g], r);
+      log_in[bags_at + 2 * g] = groups[g].valid ? groups[g].bag0 : 0.0;
+      log_in[bags_at + 2 * g + 1] = groups[g].valid ? groups[g].bag1 : 0.0;
     }
+    log_func_batch(log_in.data(), log_out.data(), log_in.size());
     // (3) Entropy and gain per threshold, in order.
     std::size_t c_index = 0;
     for (std::size_t g = 0; g < groups.size(); ++g) {
       for (; c_index < groups[g].changes_end; ++c_index) {
-        lf0[changes[c_index].klass] = change_lf0[c_index];
-        lf1[changes[c_index].klass] = change_lf1[c_index];
+        lf0[changes[c_index].klass] = log_out[2 * c_index];
+        lf1[changes[c_index].klass] = log_out[2 * c_index + 1];
       }
       if (!groups[g].valid) continue;
       double value = 0;
       for (int k = 0; k < classes; ++k) value = value + lf0[k];
-      value = value - bag_lf0[g];
+      value = value - log_out[bags_at + 2 * g];
       for (int k = 0; k < classes; ++k) value = value + lf1[k];
-      value = value - bag_lf1[g];
+      value = value - log_out[bags_at + 2 * g + 1];
       double numerator = default_entropy - (-value);
       numerator = (1 - unknown_rate) * numerator;
       const double gain = eq(numerator, 0) ? 0.0 : numerator / known_total;
