@@ -24,9 +24,13 @@ inline void radix_sort_by_key(std::vector<std::pair<double, std::uint32_t>>& ite
     keys[i] = (bits & 0x8000000000000000ULL) ? ~bits : (bits | 0x8000000000000000ULL);
     index[i] = static_cast<std::uint32_t>(i);
   }
+  // The histograms of all 8 digits in one read of the keys.
+  std::vector<std::size_t> counts(8 * 257, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int d = 0; d < 8; ++d) ++counts[d * 257 + ((keys[i] >> (8 * d)) & 0xFF) + 1];
+  }
   for (int shift = 0; shift < 64; shift += 8) {
-    std::size_t count[257] = {0};
-    for (std::size_t i = 0; i < n; ++i) ++count[((keys[i] >> shift) & 0xFF) + 1];
+    std::size_t* count = &counts[static_cast<std::size_t>(shift / 8) * 257];
     if (count[((keys[0] >> shift) & 0xFF) + 1] == n) continue;  // all share this digit
     for (int b = 0; b < 256; ++b) count[b + 1] += count[b];
     for (std::size_t i = 0; i < n; ++i) {
