@@ -23,6 +23,9 @@ endif()
 if(AUTOEXP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12's flow analysis under ASan reports libstdc++'s own <regex> and <functional>
+  # internals as maybe-uninitialized (false positives outside our code)
+  add_compile_options(-Wno-maybe-uninitialized)
 endif()
 
 include(cmake/dependencies.cmake)
