@@ -1,0 +1,248 @@
+// DecisionSources: the layered candidate sequences of the plans' decision points.
+#include "scenario/plans/decision_sources.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "scenario/plans/plan.h"
+
+namespace autoexp::scenario::plans {
+
+// --- the empty experience layer ---
+
+std::vector<ResidenceCandidate> ExperienceModels::residence_locations(const std::string&,
+                                                                      const Situation&) const {
+  return {};
+}
+std::vector<BasePoseCandidate> ExperienceModels::base_poses(const std::string&, const std::string&,
+                                                            const Situation&, Rng&, int) const {
+  return {};
+}
+std::vector<GraspCandidate> ExperienceModels::rank_grasps(const std::string&,
+                                                          const std::vector<GraspCandidate>&,
+                                                          const Situation&) const {
+  return {};
+}
+std::vector<PlacementCandidate> ExperienceModels::rank_placements(
+    const std::string&, const std::vector<PlacementCandidate>&, const Situation&) const {
+  return {};
+}
+
+namespace {
+
+class DirectoryModels : public ExperienceModels {
+ public:
+  explicit DirectoryModels(std::string version) : version_(std::move(version)) {}
+  std::string version() const override { return version_; }
+
+ private:
+  std::string version_;
+};
+
+// Fisher-Yates with the seeded generator.
+template <typename T>
+void shuffle(std::vector<T>& items, Rng& rng) {
+  for (std::size_t i = items.size(); i > 1; --i) {
+    const auto j = static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(i) - 1));
+    std::swap(items[i - 1], items[j]);
+  }
+}
+
+std::vector<std::string> strings_of(const nlohmann::json& value) {
+  std::vector<std::string> out;
+  if (value.is_string()) out.push_back(value.get<std::string>());
+  if (value.is_array()) {
+    for (const auto& v : value) {
+      if (v.is_string()) out.push_back(v.get<std::string>());
+    }
+  }
+  return out;
+}
+
+double wrap(double a) {
+  while (a > M_PI) a -= 2 * M_PI;
+  while (a <= -M_PI) a += 2 * M_PI;
+  return a;
+}
+
+}  // namespace
+
+std::unique_ptr<ExperienceModels> load_experience_models(const std::filesystem::path& dir) {
+  if (dir.empty()) return std::make_unique<ExperienceModels>();
+  if (!std::filesystem::is_directory(dir)) {
+    throw std::runtime_error("models directory " + dir.string() + " does not exist");
+  }
+  const auto name = std::filesystem::absolute(dir).lexically_normal().filename().string();
+  return std::make_unique<DirectoryModels>(name.empty() ? dir.string() : name);
+}
+
+DecisionSources::DecisionSources(const KnowledgeBase& kb, const ExperienceModels& experience,
+                                 Rng& rng, HeuristicConfig config)
+    : kb_(&kb), experience_(&experience), rng_(&rng), config_(config) {}
+
+std::vector<std::string> DecisionSources::valid_arms(const std::vector<std::string>& robot_arms) {
+  const nlohmann::json* constraint = context_constraint("valid-arms");
+  if (!constraint) return robot_arms;
+  const std::vector<std::string> allowed = strings_of(*constraint);
+  std::vector<std::string> out;
+  for (const auto& a : robot_arms) {
+    if (std::find(allowed.begin(), allowed.end(), a) != allowed.end()) out.push_back(a);
+  }
+  return out;
+}
+
+Lazy<ResidenceCandidate> DecisionSources::residence_locations(const Designator& object,
+                                                              const Situation& situation) {
+  const std::string type = object.text("type");
+  std::vector<ResidenceCandidate> all;
+  std::set<std::string> seen;
+  auto add = [&](const std::string& location, double prior, const char* source) {
+    if (!kb_->has_location(location) || !seen.insert(location).second) return;
+    all.push_back({location, prior, source});
+  };
+  for (const auto& l : strings_of(object.properties().value("at", nlohmann::json()))) {
+    add(l, 1.0, kFromTask);
+  }
+  if (const nlohmann::json* c = context_constraint("search-locations")) {
+    for (const auto& l : strings_of(*c)) add(l, 1.0, kFromContext);
+  }
+  for (const auto& r : experience_->residence_locations(type, situation)) {
+    add(r.location, r.prior, kFromExperience);
+  }
+  if (kb_->has_object_type(type)) {
+    for (const auto& r : kb_->usual_locations(type)) add(r.location, r.prior, kFromKnowledge);
+    for (const auto& r : kb_->possible_residence_locations(type)) {
+      add(r.location, r.prior, kFromHeuristic);
+    }
+  }
+  return Lazy<ResidenceCandidate>::from(std::move(all));
+}
+
+BasePoseCandidate DecisionSources::at_relative(double x, double y, double distance, double angle,
+                                               double yaw_offset, const std::string& source) const {
+  BasePoseCandidate c;
+  c.distance = distance;
+  c.angle = wrap(angle);
+  c.yaw_offset = yaw_offset;
+  c.x = x + distance * std::cos(angle);
+  c.y = y + distance * std::sin(angle);
+  c.yaw = wrap(angle + M_PI + yaw_offset);  // facing the point, then the offset
+  c.source = source;
+  return c;
+}
+
+Lazy<BasePoseCandidate> DecisionSources::base_poses(const Designator& target, double x, double y,
+                                                    const std::string& purpose,
+                                                    const Situation& situation) {
+  std::vector<BasePoseCandidate> fixed;
+  auto from_pose = [&](const nlohmann::json& p, const char* source) {
+    if (!p.is_object() || !p.contains("x") || !p.contains("y")) return;
+    const double bx = p.at("x").get<double>(), by = p.at("y").get<double>();
+    const double facing = std::atan2(y - by, x - bx);
+    const double yaw = p.value("yaw", facing);
+    BasePoseCandidate c = at_relative(x, y, std::hypot(bx - x, by - y), std::atan2(by - y, bx - x),
+                                      wrap(yaw - facing), source);
+    fixed.push_back(c);
+  };
+  from_pose(target.properties().value("base-pose", nlohmann::json()), kFromTask);
+  if (const nlohmann::json* c = context_constraint("base-pose")) from_pose(*c, kFromContext);
+  const std::string type = target.text("type");
+  for (const auto& e :
+       experience_->base_poses(type, purpose, situation, *rng_, config_.base_samples)) {
+    fixed.push_back(at_relative(x, y, e.distance, e.angle, e.yaw_offset, kFromExperience));
+  }
+  // The heuristic: a Gaussian around the point, rejected outside the reach ring.
+  const bool look = purpose == "look";
+  const double sigma = look ? config_.look_sigma : config_.base_sigma;
+  const double lo = look ? config_.look_min : config_.reach_min;
+  const double hi = look ? config_.look_max : config_.reach_max;
+  const double centre = look ? config_.look_distance : 0.0;
+  Rng* rng = rng_;
+  auto tries = std::make_shared<int>(0);
+  Lazy<BasePoseCandidate> heuristic(
+      [this, rng, x, y, sigma, lo, hi, centre, tries]() -> std::optional<BasePoseCandidate> {
+        // A ring-shaped Gaussian for looking (mean distance `centre`), a plain one otherwise.
+        while (*tries < 1000) {
+          ++*tries;
+          double dx = 0, dy = 0;
+          if (centre > 0) {
+            const double angle = rng->uniform(-M_PI, M_PI);
+            const double r = rng->normal(centre, sigma);
+            dx = r * std::cos(angle);
+            dy = r * std::sin(angle);
+          } else {
+            dx = rng->normal(0.0, sigma);
+            dy = rng->normal(0.0, sigma);
+          }
+          const double d = std::hypot(dx, dy);
+          if (d < lo || d > hi) continue;
+          return at_relative(x, y, d, std::atan2(dy, dx), 0.0, kFromHeuristic);
+        }
+        return std::nullopt;
+      });
+  return Lazy<BasePoseCandidate>::from(std::move(fixed)).then(heuristic.take(config_.base_samples));
+}
+
+Lazy<GraspCandidate> DecisionSources::grasps(const Designator& action,
+                                             const std::string& object_type,
+                                             const std::vector<std::string>& robot_arms,
+                                             const Situation& situation) {
+  const std::vector<std::string> arms = valid_arms(robot_arms);
+  std::vector<std::string> grasp_names;
+  if (kb_->has_object_type(object_type)) {
+    for (const auto& g : kb_->grasps(object_type)) grasp_names.push_back(g.name);
+  }
+  // The task description narrows arm and grasp.
+  const std::vector<std::string> task_arms =
+      strings_of(action.properties().value("arm", nlohmann::json()));
+  const std::vector<std::string> task_grasps =
+      strings_of(action.properties().value("grasp", nlohmann::json()));
+  std::vector<GraspCandidate> valid;
+  for (const auto& g : grasp_names) {
+    for (const auto& a : arms) {
+      const bool arm_ok =
+          task_arms.empty() || std::find(task_arms.begin(), task_arms.end(), a) != task_arms.end();
+      const bool grasp_ok = task_grasps.empty() || std::find(task_grasps.begin(), task_grasps.end(),
+                                                             g) != task_grasps.end();
+      if (arm_ok && grasp_ok) {
+        valid.push_back(
+            {a, g, task_arms.empty() && task_grasps.empty() ? kFromKnowledge : kFromTask});
+      }
+    }
+  }
+  std::vector<GraspCandidate> ranked = experience_->rank_grasps(object_type, valid, situation);
+  if (!ranked.empty()) {
+    for (auto& r : ranked) r.source = kFromExperience;
+    return Lazy<GraspCandidate>::from(std::move(ranked));
+  }
+  shuffle(valid, *rng_);  // batch 0: random among the syntactically valid options
+  return Lazy<GraspCandidate>::from(std::move(valid));
+}
+
+Lazy<PlacementCandidate> DecisionSources::placements(const Designator& destination,
+                                                     const std::string& object_type,
+                                                     const Interval& x_range,
+                                                     const Interval& y_range,
+                                                     const Situation& situation) {
+  std::vector<PlacementCandidate> fixed;
+  const nlohmann::json p = destination.properties().value("placement", nlohmann::json());
+  if (p.is_object() && p.contains("x") && p.contains("y")) {
+    fixed.push_back(
+        {p.at("x").get<double>(), p.at("y").get<double>(), p.value("yaw", 0.0), kFromTask});
+  }
+  std::vector<PlacementCandidate> drawn;
+  for (int i = 0; i < config_.placement_samples; ++i) {
+    drawn.push_back({rng_->uniform(x_range.first, x_range.second),
+                     rng_->uniform(y_range.first, y_range.second), 0.0, kFromHeuristic});
+  }
+  std::vector<PlacementCandidate> ranked =
+      experience_->rank_placements(object_type, drawn, situation);
+  for (auto& r : ranked) r.source = kFromExperience;
+  if (!ranked.empty()) drawn = std::move(ranked);
+  return Lazy<PlacementCandidate>::from(std::move(fixed))
+      .then(Lazy<PlacementCandidate>::from(std::move(drawn)));
+}
+
+}  // namespace autoexp::scenario::plans

@@ -1,0 +1,56 @@
+// HandlingScope: the recorded WithFailureHandling context and its taxonomy bookkeeping.
+#include "scenario/plans/failure_handling.h"
+
+namespace autoexp::scenario::plans::internal {
+
+namespace {
+std::string owner_task() {
+  const PlanFrame* f = PlanRuntime::current().frame();
+  return f ? f->task_type() : std::string("TopLevel");
+}
+}  // namespace
+
+HandlingScope::HandlingScope()
+    : owner_(owner_task()), frame_(PlanRuntime::current(), "WithFailureHandling") {}
+
+std::optional<std::string> HandlingScope::caught(const PlanFailure& failure) {
+  frame_.failure_leaving(failure, false);
+  frame_.caught(failure);
+  FailureTaxonomy& taxonomy = frame_.runtime().taxonomy();
+  const std::string failed = failure.via().empty() ? owner_ : failure.via();
+  pending_node_ = taxonomy.observe(owner_, failed, failure.failure_class(), failure.details());
+  pending_strategy_.clear();
+  frame_.annotate(recorder::ParameterKind::kAnnotation, "taxonomy-node", pending_node_);
+  return taxonomy.strategy_for(pending_node_);
+}
+
+void HandlingScope::handling(const PlanFailure& failure, const std::string& strategy) {
+  (void)failure;
+  pending_strategy_ = strategy;
+  frame_.runtime().taxonomy().record_try(pending_node_, strategy);
+  frame_.annotate(recorder::ParameterKind::kAnnotation, "strategy", strategy);
+}
+
+void HandlingScope::escalate(const PlanFailure& failure) {
+  pending_node_ = -1;
+  frame_.rethrown(failure);
+  frame_.annotate(recorder::ParameterKind::kAnnotation, "attempts", attempts_);
+}
+
+void HandlingScope::retrying() { ++attempts_; }
+
+void HandlingScope::gave_up() {
+  pending_node_ = -1;
+  frame_.annotate(recorder::ParameterKind::kAnnotation, "gave-up", true);
+  frame_.annotate(recorder::ParameterKind::kAnnotation, "attempts", attempts_);
+}
+
+void HandlingScope::succeeded() {
+  if (pending_node_ >= 0 && !pending_strategy_.empty()) {
+    frame_.runtime().taxonomy().record_recovery(pending_node_, pending_strategy_);
+  }
+  pending_node_ = -1;
+  frame_.annotate(recorder::ParameterKind::kAnnotation, "attempts", attempts_);
+}
+
+}  // namespace autoexp::scenario::plans::internal

@@ -1,0 +1,59 @@
+// Robot: the episode's process modules and belief state, and the current-robot scope.
+#include "scenario/plans/robot.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace autoexp::scenario::plans {
+
+namespace {
+thread_local Robot* g_robot = nullptr;
+}  // namespace
+
+Robot::Robot(World& world, Embodiment& body, Perception& perception, DecisionSources& decisions,
+             Situation situation, PlanConfig config)
+    : world_(&world),
+      body_(&body),
+      perception_(&perception),
+      decisions_(&decisions),
+      situation_(std::move(situation)),
+      config_(config) {
+  for (int a = 0; a < body.robot().arm_count(); ++a) arms_.push_back(body.arm_name(a));
+}
+
+void Robot::believe(const Designator& object) {
+  const std::string name = object.text("name");
+  if (name.empty()) return;
+  const auto it = beliefs_.find(name);
+  if (it == beliefs_.end()) {
+    beliefs_.emplace(name, object);
+  } else {
+    it->second = object;
+  }
+}
+
+std::optional<Designator> Robot::belief(const std::string& name) const {
+  const auto it = beliefs_.find(name);
+  if (it == beliefs_.end()) return std::nullopt;
+  return it->second.current();
+}
+
+void Robot::opened(const std::string& container) {
+  if (std::find(opened_.begin(), opened_.end(), container) == opened_.end()) {
+    opened_.push_back(container);
+  }
+}
+
+void Robot::closed(const std::string& container) {
+  opened_.erase(std::remove(opened_.begin(), opened_.end(), container), opened_.end());
+}
+
+Robot& robot() {
+  if (!g_robot) throw std::logic_error("a table-setting plan ran without a current robot");
+  return *g_robot;
+}
+
+RobotScope::RobotScope(Robot& robot) : previous_(g_robot) { g_robot = &robot; }
+RobotScope::~RobotScope() { g_robot = previous_; }
+
+}  // namespace autoexp::scenario::plans

@@ -1,0 +1,89 @@
+// The robot the plans of one episode act on (thesis 4.2: CRAM's process modules and belief
+// state): the world, the process modules (Embodiment), perception, the decision sources, the
+// situation learned models see, and the robot's belief — objects it has perceived, containers
+// it opened. Plans reach it through robot(), like CRAM's global process modules; a RobotScope
+// makes one current for the plan thread.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "scenario/plans/decision_sources.h"
+#include "scenario/plans/designator.h"
+#include "scenario/plans/perception.h"
+#include "scenario/process/embodiment.h"
+#include "scenario/world/world.h"
+
+namespace autoexp::scenario::plans {
+
+/// Tunable settings of the table-setting plans (metres, radians, counts).
+struct PlanConfig {
+  int search_retries = 1;             ///< looks again at a place after a miss (perception noise)
+  int grasp_retries = 1;              ///< same grasp again after a manipulation failure
+  int regrasp_retries = 2;            ///< re-grasps of a lost object during transport
+  int placement_base_poses = 4;       ///< base poses tried per placement attempt
+  double torso_height = 0.25;         ///< torso lift used while working (m)
+  double placement_clearance = 0.02;  ///< free margin around a placed object's footprint
+  double placement_lift = 0.002;      ///< put-down height above the surface (m)
+};
+
+/// Everything the plans of one episode act on. The references must outlive it.
+class Robot {
+ public:
+  Robot(World& world, Embodiment& body, Perception& perception, DecisionSources& decisions,
+        Situation situation, PlanConfig config = {});
+
+  World& world() { return *world_; }
+  const KnowledgeBase& knowledge() const { return world_->knowledge(); }
+  Embodiment& body() { return *body_; }
+  Perception& perception() { return *perception_; }
+  DecisionSources& decisions() { return *decisions_; }
+  const Situation& situation() const { return situation_; }
+  const PlanConfig& config() const { return config_; }
+  /// Arm names of the robot ("left", "right").
+  const std::vector<std::string>& arms() const { return arms_; }
+
+  // --- belief state ---
+  /// Remembers a perceived object (by its name) with its newest designator.
+  void believe(const Designator& object);
+  /// The newest designator of a perceived object, if any.
+  std::optional<Designator> belief(const std::string& name) const;
+  /// Containers the robot opened and has not closed yet, in opening order.
+  const std::vector<std::string>& open_containers() const { return opened_; }
+  void opened(const std::string& container);
+  void closed(const std::string& container);
+  /// Objects already placed at their destination (not to be fetched again).
+  std::set<std::string>& placed() { return placed_; }
+
+ private:
+  World* world_;
+  Embodiment* body_;
+  Perception* perception_;
+  DecisionSources* decisions_;
+  Situation situation_;
+  PlanConfig config_;
+  std::vector<std::string> arms_;
+  std::map<std::string, Designator> beliefs_;
+  std::vector<std::string> opened_;
+  std::set<std::string> placed_;
+};
+
+/// The current robot; throws std::logic_error when no RobotScope is active.
+Robot& robot();
+
+/// Makes `robot` the current one until destroyed (nests).
+class RobotScope {
+ public:
+  explicit RobotScope(Robot& robot);
+  ~RobotScope();
+  RobotScope(const RobotScope&) = delete;
+  RobotScope& operator=(const RobotScope&) = delete;
+
+ private:
+  Robot* previous_;
+};
+
+}  // namespace autoexp::scenario::plans

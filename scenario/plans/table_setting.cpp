@@ -1,0 +1,617 @@
+// The table-setting plans: search, fetch, pick up, transport, place, fetch-and-place,
+// set-table.
+#include "scenario/plans/table_setting.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "scenario/plans/failure_handling.h"
+#include "scenario/plans/process_plans.h"
+#include "scenario/plans/robot.h"
+
+namespace autoexp::scenario::plans {
+
+namespace {
+
+double wrap(double a) { return planner::wrap_angle(a); }
+
+double yaw_of(const Pose& p) {
+  const auto& q = p.quaternion;
+  return std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
+}
+
+/// World position of a designator's perceived pose.
+Vec3 position_of(const Designator& object) {
+  const nlohmann::json& p = object.at("pose");
+  return {p.at("x").get<double>(), p.at("y").get<double>(), p.at("z").get<double>()};
+}
+
+/// The location designator of a base pose candidate.
+Designator base_designator(const BasePoseCandidate& c, const std::string& for_what) {
+  return Designator::location({{"name", for_what},
+                               {"pose", {{"x", c.x}, {"y", c.y}, {"yaw", c.yaw}}},
+                               {"source", c.source}});
+}
+
+/// RTPs of where the robot stands relative to the thing it acts on.
+void annotate_base(const BasePoseCandidate& c) {
+  rtp("base-source", c.source);
+  rtp("robot-object-distance", c.distance);
+  rtp("robot-object-angle", c.angle);
+  rtp("base-yaw-offset", c.yaw_offset);
+}
+
+/// RTPs of the current base pose relative to a point (the object's frame yaw given).
+void annotate_relative_pose(double ox, double oy, double object_yaw) {
+  const Vec3 base = robot().world().base_pose();
+  const double dx = base[0] - ox, dy = base[1] - oy;
+  const double c = std::cos(object_yaw), s = std::sin(object_yaw);
+  rtp("robot-object-distance", std::hypot(dx, dy));
+  rtp("robot-object-angle", wrap(std::atan2(oy - base[1], ox - base[0]) - base[2]));
+  rtp("base-x-in-object", c * dx + s * dy);
+  rtp("base-y-in-object", -s * dx + c * dy);
+  rtp("base-yaw-in-object", wrap(base[2] - object_yaw));
+  rtp("torso-height", robot().world().joint_position("torso_lift_joint"));
+}
+
+/// The first valid arm that holds nothing, or "".
+std::string free_arm() {
+  Robot& r = robot();
+  for (const auto& arm : DecisionSources::valid_arms(r.arms())) {
+    if (r.body().held_object(r.body().arm(arm)).empty()) return arm;
+  }
+  for (const auto& arm : r.arms()) {
+    if (r.body().held_object(r.body().arm(arm)).empty()) return arm;
+  }
+  return {};
+}
+
+/// The arm holding `object`, or "".
+std::string holding_arm(const std::string& object) {
+  Robot& r = robot();
+  for (const auto& arm : r.arms()) {
+    if (r.body().held_object(r.body().arm(arm)) == object) return arm;
+  }
+  return {};
+}
+
+/// Drives to the first reachable base pose of `poses` for acting on something; returns it.
+BasePoseCandidate approach(Lazy<BasePoseCandidate> poses, const std::string& for_what) {
+  if (!poses.has_solutions()) {
+    throw SolutionsExhausted("no base pose to approach " + for_what, {{"location", for_what}});
+  }
+  BasePoseCandidate chosen = poses.next_solution();
+  with_failure_handling(
+      [&] {
+        annotate_base(chosen);
+        navigate(base_designator(chosen, for_what));
+      },
+      on<NavigationFailure>("next-base-pose", [&](const auto&) {
+        if (!poses.has_solutions()) return Recovery::kEscalate;
+        chosen = poses.next_solution();
+        return Recovery::kRetry;
+      }));
+  return chosen;
+}
+
+/// Points the head at a world point (a location designator) named `what`.
+void look_towards(const Vec3& point, const std::string& what) {
+  look_at(Designator::location({{"name", what}, {"point", {point[0], point[1], point[2]}}}));
+}
+
+/// Releases whatever the arms hold and parks them (clean-up of abandoned manipulation).
+void release_everything() {
+  Robot& r = robot();
+  for (const auto& arm : r.arms()) {
+    const int a = r.body().arm(arm);
+    if (r.body().held_object(a).empty()) continue;
+    r.body().release(a);
+    park_arm(arm);
+  }
+}
+
+std::vector<std::string> excluded_names(const Designator& object) {
+  std::vector<std::string> out;
+  const nlohmann::json ex = object.properties().value("exclude", nlohmann::json::array());
+  for (const auto& e : ex) {
+    if (e.is_string()) out.push_back(e.get<std::string>());
+  }
+  return out;
+}
+
+/// The first perceived match that is not excluded.
+Designator first_allowed(const std::vector<Designator>& matches, const Designator& wanted) {
+  const std::vector<std::string> excluded = excluded_names(wanted);
+  for (const auto& m : matches) {
+    if (std::find(excluded.begin(), excluded.end(), m.text("name")) == excluded.end()) return m;
+  }
+  throw ObjectNotFound(
+      "only excluded instances of " + wanted.text("type") + " seen",
+      {{"object-type", wanted.text("type")}, {"location", wanted.text("location")}});
+}
+
+}  // namespace
+
+// --- search ------------------------------------------------------------------------------
+
+const Plan<Designator(const Designator&, const Designator&)> inspect_location{
+    "InspectingLocation",
+    {"object", "location"},
+    [](const Designator& object, const Designator& where) -> Designator {
+      Robot& r = robot();
+      const std::string name = where.text("name");
+      const Location& location = r.knowledge().location(name);
+      const Pose region = r.world().site_pose(location.site);
+      rtp("object-type", object.text("type"));
+      rtp("location", name);
+      rtp("location-prior", where.get<double>("prior").value_or(0.0));
+      rtp("location-source", where.text("source"));
+      rtp("container-state", location.is_container()
+                                 ? (r.world().is_open(location.container) ? "open" : "closed")
+                                 : "none");
+      // Approach the place: a pose from which the region can be seen (and reached).
+      const BasePoseCandidate stand = approach(
+          r.decisions().base_poses(where, region.position[0], region.position[1],
+                                   location.is_container() ? "grasp" : "look", r.situation()),
+          name);
+      (void)stand;
+      // Open its container if needed; closed again if the object is not found here.
+      CleanupHandle close_again;
+      if (location.is_container() && !r.world().is_open(location.container)) {
+        const std::string arm = free_arm();
+        if (arm.empty()) {
+          throw ArticulationFailed("no free arm to open " + location.container,
+                                   {{"location", name}});
+        }
+        open_container(location.container, arm, 1.0);
+        const std::string container = location.container;
+        close_again =
+            on_abandon("close " + container, [container, arm] { close_container(container, arm); });
+      }
+      look_towards({region.position[0], region.position[1], region.position[2] + 0.05}, name);
+      RetryCounter look_again(r.config().search_retries);
+      const std::vector<Designator> matches = with_failure_handling(
+          [&] { return perceive_objects(object.with("location", name)); },
+          on<ObjectNotFound>("look-again", [&](const auto&) { return look_again.do_retry(); }));
+      Designator found = first_allowed(matches, object);
+      close_again.dismiss();  // found: the container stays open for the fetch
+      return found;
+    }};
+
+const Plan<Designator(const Designator&)> search_object{
+    "FindingObjects", {"object"}, [](const Designator& object) -> Designator {
+      Robot& r = robot();
+      rtp("object-type", object.text("type"));
+      Lazy<ResidenceCandidate> places = r.decisions().residence_locations(object, r.situation());
+      if (!places.has_solutions()) {
+        throw ObjectNotFound("no place to search for " + object.text("type"),
+                             {{"object-type", object.text("type")}});
+      }
+      ResidenceCandidate place = places.next_solution();
+      Designator found = with_failure_handling(
+          [&] {
+            return inspect_location(object, Designator::location({{"name", place.location},
+                                                                  {"prior", place.prior},
+                                                                  {"source", place.source}}));
+          },
+          on<PlanFailure>("next-location", [&](const PlanFailure&) {
+            if (!places.has_solutions()) return Recovery::kEscalate;
+            place = places.next_solution();
+            return Recovery::kRetry;
+          }));
+      object.equate(found);
+      return found;
+    }};
+
+// --- fetch -------------------------------------------------------------------------------
+
+const Plan<Designator(const Designator&, const Designator&)> pick_up_object{
+    "PickingUpAnObject",
+    {"object", "action"},
+    [](const Designator& object, const Designator& action) -> Designator {
+      Robot& r = robot();
+      const std::string arm = action.text("arm");
+      const std::string grasp = action.text("grasp");
+      const std::string name = object.text("name");
+      const std::string type = object.text("type");
+      const Vec3 at = position_of(object);
+      const double yaw = object.at("pose").at("yaw").get<double>();
+      const std::string location = object.text("location");
+      rtp("object-type", type);
+      rtp("location", location);
+      rtp("arm", arm);
+      rtp("grasp-type", grasp);
+      rtp("grasp-source", action.text("source"));
+      const Container* container =
+          r.knowledge().has_location(location) ? r.knowledge().container_of(location) : nullptr;
+      rtp("container-state",
+          container ? (r.world().is_open(container->name) ? "open" : "closed") : "none");
+      annotate_relative_pose(at[0], at[1], yaw);
+      const Vec3 base = r.world().base_pose();
+      const planner::Pose frame = grasp_frame(type, grasp, yaw, at[0], at[1], base[0], base[1]);
+      on_abandon("release and park " + arm, [] { release_everything(); });
+      open_gripper(arm);
+      const nlohmann::json frame_data = frame_json(frame);
+      move_arm(Designator::action(
+          {{"arm", arm}, {"motion", "pre-grasp"}, {"object", name}, {"grasp-frame", frame_data}}));
+      move_arm(Designator::action(
+          {{"arm", arm}, {"motion", "grasp"}, {"object", name}, {"grasp-frame", frame_data}}));
+      close_gripper(arm, name);
+      lift_object(arm);
+      carry_object(arm);
+      Designator held = object.with_all({{"arm", arm}, {"grasp", grasp}});
+      object.equate(held);
+      r.believe(held);
+      return held;
+    }};
+
+const Plan<Designator(const Designator&)> fetch_object{
+    "FetchingAnObject", {"object"}, [](const Designator& wanted) -> Designator {
+      Robot& r = robot();
+      rtp("object-type", wanted.text("type"));
+      const Designator found = wanted.has("pose") ? wanted : search_object(wanted);
+      const std::string name = found.text("name");
+      const std::string type = found.text("type");
+      const Vec3 at = position_of(found);
+      rtp("location", found.text("location"));
+      // The planning scene believes the object where perception saw it.
+      planner::PlanningScene& scene = r.body().scene();
+      try {
+        scene.object_state(name);
+      } catch (const std::invalid_argument&) {
+        scene.register_object(name);
+      }
+      const double seen_yaw = found.at("pose").at("yaw").get<double>();
+      scene.add_object(
+          name, planner::make_pose_rpy(Eigen::Vector3d(at[0], at[1], at[2]), 0, 0, seen_yaw));
+      Lazy<BasePoseCandidate> bases =
+          r.decisions().base_poses(found, at[0], at[1], "grasp", r.situation());
+      if (!bases.has_solutions()) {
+        throw SolutionsExhausted("no base pose for " + name, {{"object-type", type}});
+      }
+      BasePoseCandidate base = bases.next_solution();
+      auto next_base = [&](const PlanFailure&) {
+        if (!bases.has_solutions()) return Recovery::kEscalate;
+        base = bases.next_solution();
+        return Recovery::kRetry;
+      };
+      Designator held = with_failure_handling(
+          [&]() -> Designator {
+            annotate_base(base);
+            navigate(base_designator(base, name));
+            // Look again from here: refines the pose (or the object is hidden from here).
+            look_towards(at, name);
+            const Designator seen =
+                first_allowed(perceive_objects(found.with_all({{"name", name}})), found);
+            const Vec3 now = position_of(seen);
+            scene.add_object(name,
+                             planner::make_pose_rpy(Eigen::Vector3d(now[0], now[1], now[2]), 0, 0,
+                                                    seen.at("pose").at("yaw").get<double>()));
+            Lazy<GraspCandidate> grasps = r.decisions().grasps(
+                Designator::action(wanted.properties().value("action", nlohmann::json::object())),
+                type, r.arms(), r.situation());
+            if (!grasps.has_solutions()) {
+              throw ManipulationPoseUnreachable("no valid arm and grasp for " + name,
+                                                {{"object-type", type}});
+            }
+            GraspCandidate grasp = grasps.next_solution();
+            RetryCounter same_grasp(r.config().grasp_retries);
+            return with_failure_handling(
+                [&] {
+                  return pick_up_object(seen, Designator::action({{"arm", grasp.arm},
+                                                                  {"grasp", grasp.grasp},
+                                                                  {"source", grasp.source}}));
+                },
+                on<ManipulationFailed>("same-grasp-again",
+                                       [&](const auto&) {
+                                         if (same_grasp.do_retry() == Recovery::kRetry) {
+                                           return Recovery::kRetry;
+                                         }
+                                         if (!grasps.has_solutions()) return Recovery::kEscalate;
+                                         grasp = grasps.next_solution();
+                                         return Recovery::kRetry;
+                                       }),
+                on<ManipulationFailure>("next-grasp", [&](const auto&) {
+                  if (!grasps.has_solutions()) return Recovery::kEscalate;
+                  grasp = grasps.next_solution();
+                  return Recovery::kRetry;
+                }));
+          },
+          on<NavigationFailure>("next-base-pose", next_base),
+          on<ManipulationFailure>("next-base-pose", next_base),
+          on<ObjectNotFound>("next-base-pose", next_base));
+      // Close what the search opened, with the free hand (left open if that fails).
+      const std::vector<std::string> open = r.open_containers();
+      for (const auto& container : open) {
+        const std::string arm = free_arm();
+        if (arm.empty()) break;
+        with_failure_handling(
+            [&] { close_container(container, arm); },
+            on<PlanFailure>("leave-open", [](const PlanFailure&) { return Recovery::kGiveUp; }));
+      }
+      return held;
+    }};
+
+// --- transport and place -----------------------------------------------------------------
+
+namespace {
+
+/// Where a destination designator's objects go: the frame (seat site, or the table's
+/// surface for "anywhere") and the region box in it.
+struct DestinationFrame {
+  Vec3 origin{};
+  double yaw = 0;
+  Interval x, y;
+  std::string table_location;
+  bool anywhere = false;
+};
+
+DestinationFrame destination_frame(const Designator& destination) {
+  Robot& r = robot();
+  const KnowledgeBase& kb = r.knowledge();
+  DestinationFrame f;
+  const Table& table = kb.table(destination.text("table"));
+  f.table_location = table.locations.front();
+  f.anywhere = destination.get<bool>("anywhere").value_or(false);
+  if (f.anywhere) {
+    const Location& l = kb.location(f.table_location);
+    const Pose site = r.world().site_pose(l.site);
+    f.origin = site.position;
+    f.yaw = yaw_of(site);
+    f.x = {-l.extent[0], l.extent[0]};
+    f.y = {-l.extent[1], l.extent[1]};
+    return f;
+  }
+  const Pose seat = r.world().site_pose(destination.text("seat"));
+  f.origin = seat.position;
+  f.yaw = yaw_of(seat);
+  std::vector<std::string> regions;
+  for (const auto& reg : destination.properties().value("regions", nlohmann::json::array())) {
+    regions.push_back(reg.get<std::string>());
+  }
+  std::tie(f.x, f.y) = kb.seat_region_box(regions);
+  return f;
+}
+
+Vec3 to_world(const DestinationFrame& f, double x, double y) {
+  const double c = std::cos(f.yaw), s = std::sin(f.yaw);
+  return {f.origin[0] + c * x - s * y, f.origin[1] + s * x + c * y, f.origin[2]};
+}
+
+/// True when (x, y) of the destination frame lies in a seat area of the table.
+bool in_seat_area(const Vec3& point, const std::string& table_name) {
+  Robot& r = robot();
+  const KnowledgeBase& kb = r.knowledge();
+  const auto [ax, ay] = kb.seat_area();
+  for (const auto& seat : kb.table(table_name).seats) {
+    const Pose s = r.world().site_pose(seat);
+    const double yaw = yaw_of(s);
+    const double dx = point[0] - s.position[0], dy = point[1] - s.position[1];
+    const double lx = std::cos(yaw) * dx + std::sin(yaw) * dy;
+    const double ly = -std::sin(yaw) * dx + std::cos(yaw) * dy;
+    if (lx >= ax.first && lx <= ax.second && ly >= ay.first && ly <= ay.second) return true;
+  }
+  return false;
+}
+
+double footprint_radius(const std::string& type) {
+  const Vec3& d = robot().knowledge().object_type(type).dimensions;
+  return 0.5 * std::hypot(d[0], d[1]);
+}
+
+}  // namespace
+
+const Plan<Designator(const Designator&, const Designator&)> transport_object{
+    "TransportingAnObject",
+    {"object", "destination"},
+    [](const Designator& object, const Designator& destination) -> Designator {
+      Robot& r = robot();
+      const DestinationFrame f = destination_frame(destination);
+      const Vec3 centre =
+          to_world(f, 0.5 * (f.x.first + f.x.second), 0.5 * (f.y.first + f.y.second));
+      rtp("object-type", object.text("type"));
+      rtp("arm", object.text("arm"));
+      Designator held = object;
+      RetryCounter regrasps(r.config().regrasp_retries);
+      with_failure_handling(
+          [&] {
+            approach(r.decisions().base_poses(destination.with("type", held.text("type")),
+                                              centre[0], centre[1], "place", r.situation()),
+                     destination.text("seat", f.table_location));
+          },
+          on<ObjectLost>("regrasp", [&](const ObjectLost& lost) {
+            if (regrasps.do_retry() == Recovery::kEscalate) return Recovery::kEscalate;
+            // The object fell: find it near the robot and pick it up again (Algorithm 6.10).
+            const std::string name = held.text("name");
+            const std::string arm = holding_arm(name);
+            if (!arm.empty()) r.body().release(r.body().arm(arm));
+            const Pose where = r.world().object_pose(name);  // where the hand lost it
+            (void)lost;
+            look_towards(where.position, "lost " + name);
+            const Designator again = first_allowed(
+                perceive_objects(Designator::object({{"type", held.text("type")}, {"name", name}})),
+                held);
+            held = fetch_object(
+                again.with("action", held.properties().value("action", nlohmann::json::object())));
+            return Recovery::kRetry;
+          }));
+      return held;
+    }};
+
+const Plan<void(const Designator&, const Designator&)> place_object{
+    "PlacingAnObject",
+    {"object", "destination"},
+    [](const Designator& object, const Designator& destination) {
+      Robot& r = robot();
+      const std::string name = object.text("name");
+      const std::string type = object.text("type");
+      const std::string arm = holding_arm(name);
+      if (arm.empty()) throw ObjectLost("not holding " + name, {{"object-type", type}});
+      const DestinationFrame f = destination_frame(destination);
+      rtp("object-type", type);
+      rtp("arm", arm);
+      rtp("destination", destination.text("seat", f.table_location));
+      // Scan the destination for space before putting down (6.1 (a)).
+      const Vec3 centre =
+          to_world(f, 0.5 * (f.x.first + f.x.second), 0.5 * (f.y.first + f.y.second));
+      look_towards(centre, destination.text("seat", f.table_location));
+      const std::vector<Designator> occupied = with_failure_handling(
+          [&] {
+            return perceive_objects(Designator::object({{"include-placed", true}}));
+          },
+          on<ObjectNotFound>("empty", [](const auto&) { return Recovery::kGiveUp; }));
+      const double radius = footprint_radius(type);
+      const double clearance = r.config().placement_clearance;
+      auto free_at = [&](const PlacementCandidate& c) {
+        const Vec3 w = to_world(f, c.x, c.y);
+        if (f.anywhere && in_seat_area(w, destination.text("table"))) return false;
+        for (const auto& o : occupied) {
+          if (o.text("name") == name) continue;
+          const Vec3 p = position_of(o);
+          if (std::hypot(p[0] - w[0], p[1] - w[1]) <
+              radius + footprint_radius(o.text("type")) + clearance) {
+            return false;
+          }
+        }
+        return true;
+      };
+      Lazy<PlacementCandidate> spots =
+          r.decisions().placements(destination, type, f.x, f.y, r.situation()).filter(free_at);
+      if (!spots.has_solutions()) {
+        throw NoPlacementPose(
+            "no free spot for " + type + " at " + destination.text("seat", f.table_location),
+            {{"object-type", type}, {"location", f.table_location}});
+      }
+      PlacementCandidate spot = spots.next_solution();
+      const Pose in_hand = r.world().object_pose(name);
+      with_failure_handling(
+          [&] {
+            const Vec3 w = to_world(f, spot.x, spot.y);
+            rtp("placement-x", spot.x);
+            rtp("placement-y", spot.y);
+            rtp("placement-source", spot.source);
+            // Stay where we are when the spot is within reach, else approach it.
+            const Vec3 base = r.world().base_pose();
+            const double d = std::hypot(base[0] - w[0], base[1] - w[1]);
+            const HeuristicConfig& h = r.decisions().config();
+            if (d < h.reach_min || d > h.reach_max) {
+              approach(r.decisions().base_poses(object, w[0], w[1], "place", r.situation()),
+                       destination.text("seat", f.table_location));
+            }
+            annotate_relative_pose(w[0], w[1], f.yaw);
+            const double object_yaw = yaw_of(in_hand);
+            rtp("placement-yaw", wrap(object_yaw - f.yaw));
+            put_down_object(arm, Designator::location({{"name", f.table_location},
+                                                       {"object-pose",
+                                                        {{"x", w[0]},
+                                                         {"y", w[1]},
+                                                         {"z", w[2] + r.config().placement_lift},
+                                                         {"yaw", object_yaw}}}}));
+          },
+          on<ManipulationFailure>("next-placement",
+                                  [&](const PlanFailure&) {
+                                    if (!holding_arm(name).empty() && spots.has_solutions()) {
+                                      spot = spots.next_solution();
+                                      return Recovery::kRetry;
+                                    }
+                                    return Recovery::kEscalate;
+                                  }),
+          on<NavigationFailure>("next-placement", [&](const PlanFailure&) {
+            if (!spots.has_solutions()) return Recovery::kEscalate;
+            spot = spots.next_solution();
+            return Recovery::kRetry;
+          }));
+      r.placed().insert(name);
+    }};
+
+// --- fetch and place, set table --------------------------------------------------------
+
+const Plan<void()> close_open_containers{
+    "ClosingContainers", {}, [] {
+      Robot& r = robot();
+      const std::vector<std::string> open = r.open_containers();
+      for (const auto& container : open) {
+        with_failure_handling(
+            [&] {
+              const Container& c = r.knowledge().container(container);
+              const std::string arm = free_arm();
+              if (arm.empty()) throw ArticulationFailed("no free arm", {{"location", container}});
+              approach(r.decisions().base_poses(Designator::location({{"name", container}}),
+                                                c.handle_position[0], c.handle_position[1], "grasp",
+                                                r.situation()),
+                       container);
+              close_container(container, arm);
+            },
+            on<PlanFailure>("leave-open", [](const PlanFailure&) { return Recovery::kGiveUp; }));
+      }
+    }};
+
+const Plan<Designator(const Designator&, const Designator&)> fetch_and_place{
+    "FetchAndPlace",
+    {"object", "destination"},
+    [](const Designator& object, const Designator& destination) -> Designator {
+      Robot& r = robot();
+      rtp("object-type", object.text("type"));
+      rtp("destination", destination.text("seat", destination.text("table")));
+      on_abandon("release held objects", [] { release_everything(); });
+      std::vector<std::string> excluded;
+      RetryCounter other_instance(1);
+      Designator placed = with_failure_handling(
+          [&] {
+            const Designator wanted = object.with("exclude", excluded);
+            Designator held = fetch_object(wanted);
+            held = transport_object(held, destination);
+            place_object(held, destination);
+            return held;
+          },
+          on<ObjectNotFound>("escalate", [](const auto&) { return Recovery::kEscalate; }),
+          on<PlanFailure>("other-instance", [&](const PlanFailure& f) {
+            const std::string name = f.details().value("object", std::string());
+            if (!name.empty()) excluded.push_back(name);
+            release_everything();
+            return other_instance.do_retry();
+          }));
+      object.equate(placed);
+      (void)r;
+      return placed;
+    }};
+
+const Plan<nlohmann::json(const Designator&)> set_table{
+    "SettingATable", {"action"}, [](const Designator& action) -> nlohmann::json {
+      Robot& r = robot();
+      Constraints constraints;
+      if (action.has("allowed-arms")) constraints["valid-arms"] = action.at("allowed-arms");
+      return with_context(constraints, [&] {
+        nlohmann::json results = nlohmann::json::array();
+        const nlohmann::json tasks = action.properties().value("tasks", nlohmann::json::array());
+        rtp("task-count", static_cast<double>(tasks.size()));
+        move_torso(r.config().torso_height);
+        for (const auto& task : tasks) {
+          const Designator object =
+              Designator::object(task.at("object").value("properties", nlohmann::json::object()));
+          const Designator destination = Designator::location(
+              task.at("destination").value("properties", nlohmann::json::object()));
+          nlohmann::json result = {{"object-type", object.text("type")},
+                                   {"placed", false},
+                                   {"object", ""},
+                                   {"failure", ""}};
+          with_failure_handling(
+              [&] {
+                const Designator placed = fetch_and_place(object, destination);
+                result["placed"] = true;
+                result["object"] = placed.text("name");
+              },
+              on<PlanFailure>("give-up-task", [&](const PlanFailure& f) {
+                result["failure"] = f.failure_class();
+                return Recovery::kGiveUp;
+              }));
+          results.push_back(result);
+        }
+        close_open_containers();
+        return results;
+      });
+    }};
+
+}  // namespace autoexp::scenario::plans
