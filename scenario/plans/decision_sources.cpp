@@ -161,27 +161,29 @@ Lazy<BasePoseCandidate> DecisionSources::base_poses(const Designator& target, do
   const double centre = look ? config_.look_distance : 0.0;
   Rng* rng = rng_;
   auto tries = std::make_shared<int>(0);
-  Lazy<BasePoseCandidate> heuristic(
-      [this, rng, x, y, sigma, lo, hi, centre, tries]() -> std::optional<BasePoseCandidate> {
-        // A ring-shaped Gaussian for looking (mean distance `centre`), a plain one otherwise.
-        while (*tries < 1000) {
-          ++*tries;
-          double dx = 0, dy = 0;
-          if (centre > 0) {
-            const double angle = rng->uniform(-M_PI, M_PI);
-            const double r = rng->normal(centre, sigma);
-            dx = r * std::cos(angle);
-            dy = r * std::sin(angle);
-          } else {
-            dx = rng->normal(0.0, sigma);
-            dy = rng->normal(0.0, sigma);
-          }
-          const double d = std::hypot(dx, dy);
-          if (d < lo || d > hi) continue;
-          return at_relative(x, y, d, std::atan2(dy, dx), 0.0, kFromHeuristic);
-        }
-        return std::nullopt;
-      });
+  const auto free_space = free_space_;
+  Lazy<BasePoseCandidate> heuristic([this, rng, x, y, sigma, lo, hi, centre, tries,
+                                     free_space]() -> std::optional<BasePoseCandidate> {
+    // A ring-shaped Gaussian for looking (mean distance `centre`), a plain one otherwise.
+    while (*tries < 1000) {
+      ++*tries;
+      double dx = 0, dy = 0;
+      if (centre > 0) {
+        const double angle = rng->uniform(-M_PI, M_PI);
+        const double r = rng->normal(centre, sigma);
+        dx = r * std::cos(angle);
+        dy = r * std::sin(angle);
+      } else {
+        dx = rng->normal(0.0, sigma);
+        dy = rng->normal(0.0, sigma);
+      }
+      const double d = std::hypot(dx, dy);
+      if (d < lo || d > hi) continue;
+      if (free_space && !free_space(x + dx, y + dy)) continue;
+      return at_relative(x, y, d, std::atan2(dy, dx), 0.0, kFromHeuristic);
+    }
+    return std::nullopt;
+  });
   return Lazy<BasePoseCandidate>::from(std::move(fixed)).then(heuristic.take(config_.base_samples));
 }
 

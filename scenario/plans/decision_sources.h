@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -122,6 +123,11 @@ class DecisionSources {
   const KnowledgeBase& knowledge() const { return *kb_; }
   const ExperienceModels& experience() const { return *experience_; }
   const HeuristicConfig& config() const { return config_; }
+  /// The static occupancy the costmaps avoid: returns true when the base fits at (x, y).
+  /// Without one every pose of the Gaussian is a candidate.
+  void set_free_space(std::function<bool(double, double)> free_space) {
+    free_space_ = std::move(free_space);
+  }
 
   /// Places to search an object (4.3.5 possible-residence-locations): the designator's "at"
   /// (task), the "search-locations" constraint (context), learned priors (experience), the
@@ -133,7 +139,8 @@ class DecisionSources {
   /// Base poses to act on something at world point (x, y): the designator's "base-pose"
   /// (task: {x, y, yaw}), the "base-pose" constraint (context), learned relative poses
   /// (experience), then the heuristic Gaussian around the point (rejected outside the
-  /// reach ring), each facing the point. `purpose` is "grasp", "place" or "look".
+  /// reach ring and inside the static map's furniture), each facing the point. `purpose` is
+  /// "grasp", "place" or "look".
   Lazy<BasePoseCandidate> base_poses(const Designator& target, double x, double y,
                                      const std::string& purpose, const Situation& situation);
 
@@ -162,6 +169,7 @@ class DecisionSources {
   const ExperienceModels* experience_;
   Rng* rng_;
   HeuristicConfig config_;
+  std::function<bool(double, double)> free_space_;
 };
 
 }  // namespace autoexp::scenario::plans

@@ -12,10 +12,12 @@
 #include "autoexp/build_info.h"
 #include "learners/random.h"
 #include "planner/robot_config.h"
+#include "planner/robot_model.h"
 #include "recorder/episode_data.h"
 #include "recorder/export.h"
 #include "recorder/recorder.h"
 #include "scenario/plans/failure_handling.h"
+#include "scenario/plans/internal/static_map.h"
 #include "scenario/plans/table_setting.h"
 #include "scenario/world/task_sampler.h"
 
@@ -154,6 +156,8 @@ EpisodeResult run_episode(const EpisodeOptions& options) {
   } catch (const ProblemError& e) {
     throw EpisodeInputError(e.what());
   }
+  if (options.scene) setup.scene = *options.scene;
+  if (options.tasks) setup.tasks = *options.tasks;
   const std::vector<std::string> arms = allowed_arms(options.variance);
   std::unique_ptr<ExperienceModels> experience;
   try {
@@ -175,6 +179,13 @@ EpisodeResult run_episode(const EpisodeOptions& options) {
   World world(kb, setup.scene);
   const planner::RobotConfig robot_config = planner::load_robot_config(
       std::filesystem::path(kSourceDir) / "scenario" / "process" / "pr2_robot.yaml");
+  // The embodiment's park pose (pr2_robot.yaml) differs from the world's initial one, which the
+  // planning scene finds touching the torso: start from the embodiment's.
+  {
+    const planner::RobotModel r(world.model(), robot_config);
+    for (int a = 0; a < r.arm_count(); ++a) r.set_arm_positions(world.data(), a, r.arm(a).park);
+    mj_forward(world.model(), world.data());
+  }
   planner::Physics physics{world.model(), world.data(), [&world, &options] {
                              world.step();
                              if (options.on_step) options.on_step(world);
@@ -183,6 +194,10 @@ EpisodeResult run_episode(const EpisodeOptions& options) {
   Perception perception(world, stream_seed(options.seed, "perception"));
   Rng decision_rng(stream_seed(options.seed, "decisions"));
   DecisionSources decisions(kb, *experience, decision_rng);
+  // The location costmaps avoid the semantic map's furniture (inscribed base radius).
+  const internal::StaticMap static_map(world.model(), world.data());
+  decisions.set_free_space(
+      [&static_map](double x, double y) { return static_map.free(x, y, 0.36); });
   Situation situation = {{"attendants", setup.problem.attendants},
                          {"day", setup.problem.day},
                          {"meal", setup.problem.meal},

@@ -12,9 +12,13 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "scenario/plans/robot.h"
+#include "scenario/world/scene.h"
+#include "scenario/world/task_sampler.h"
 
 namespace autoexp::scenario::plans {
 
@@ -37,6 +41,10 @@ struct EpisodeOptions {
   PlanConfig plan;
   /// Called once per simulation step after the world stepped (tests inject world events).
   std::function<void(World&)> on_step;
+  /// Small scenes for tests: this kitchen instead of the sampled one, and/or these tasks
+  /// instead of the problem's.
+  std::optional<SceneSpec> scene;
+  std::optional<std::vector<Task>> tasks;
 };
 
 /// What happened.

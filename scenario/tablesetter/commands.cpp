@@ -2,6 +2,8 @@
 // knowledge libraries.
 #include "scenario/tablesetter/commands.h"
 
+#include "scenario/tablesetter/run_command.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -157,6 +159,7 @@ void add_commands(CLI::App& app) {
   add_tasks(app);
   add_sample_problems(app);
   add_objects_xml(app);
+  add_run_command(app);
 }
 
 }  // namespace autoexp::scenario::tablesetter

@@ -1,0 +1,34 @@
+// The kitchen's static occupancy (the semantic map's furniture and walls as the robot knows
+// them before an episode): ground-plane boxes of every static collision geom of the model,
+// used to reject base poses inside furniture when sampling location costmaps. Movable things
+// (chairs, floor obstacles, open doors and drawers, objects) are not in it: navigation finds
+// them. Metres, world frame.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <vector>
+
+namespace autoexp::scenario::plans::internal {
+
+/// Static ground-plane occupancy.
+class StaticMap {
+ public:
+  /// Collects the static geoms of `m` (bodies welded to the world, collision bit 1, no
+  /// planes) at the poses of `d`.
+  StaticMap(const mjModel* m, const mjData* d);
+  /// True when a disc of `radius` around (x, y) touches no static box.
+  bool free(double x, double y, double radius) const;
+  std::size_t size() const { return boxes_.size(); }
+
+ private:
+  struct Box {
+    double cx, cy;  // centre
+    double ux, uy;  // unit x axis in the plane
+    double hx, hy;  // half extents along the box axes
+  };
+  std::vector<Box> boxes_;
+};
+
+}  // namespace autoexp::scenario::plans::internal
