@@ -197,7 +197,7 @@ EpisodeResult run_episode(const EpisodeOptions& options) {
   // The location costmaps avoid the semantic map's furniture (inscribed base radius).
   const internal::StaticMap static_map(world.model(), world.data());
   decisions.set_free_space(
-      [&static_map](double x, double y) { return static_map.free(x, y, 0.36); });
+      [&static_map](double x, double y) { return static_map.free(x, y, 0.40); });
   Situation situation = {{"attendants", setup.problem.attendants},
                          {"day", setup.problem.day},
                          {"meal", setup.problem.meal},

@@ -98,28 +98,34 @@ const Plan<std::vector<Designator>(const Designator&)> perceive_objects{
     "PerceivingObjects", {"object"}, [](const Designator& object) {
       Robot& r = robot();
       // The camera image is taken with the robot standing still.
-      const std::vector<PerceivedObject> seen = r.perception().perceive();
       const std::string type = object.text("type");
       const std::string where = object.text("location");
+      PerceptionRegion region;
+      region.location = where;
+      const std::vector<PerceivedObject> seen =
+          r.perception().see(PerceptionQuery::of_type(type), region);
       rtp("object-type", type);
       rtp("location", where);
       rtp("detections", static_cast<double>(seen.size()));
+      const bool include_placed = object.get<bool>("include-placed").value_or(false);
       std::vector<Designator> matches;
       for (const auto& p : seen) {
-        if (!type.empty() && p.type != type) continue;
         // already on the table: not this task's (unless looking for free space)
-        if (r.placed().count(p.name) && !object.get<bool>("include-placed").value_or(false)) {
-          continue;
-        }
-        const std::string at = r.world().location_at(p.position);
-        if (!where.empty() && at != where) continue;
-        Designator d = object.with_all(
-            {{"name", p.name},
-             {"type", p.type},
-             {"location", at},
-             {"pose",
-              {{"x", p.position[0]}, {"y", p.position[1]}, {"z", p.position[2]}, {"yaw", p.yaw}}},
-             {"visible-fraction", p.visible_fraction}});
+        if (r.placed().count(p.name) && !include_placed) continue;
+        const auto& q = p.pose.quaternion;
+        const double yaw =
+            std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
+        Designator d = object.with_all({{"name", p.name},
+                                        {"type", p.type},
+                                        {"location", p.location},
+                                        {"pose",
+                                         {{"x", p.pose.position[0]},
+                                          {"y", p.pose.position[1]},
+                                          {"z", p.pose.position[2]},
+                                          {"yaw", yaw}}},
+                                        {"color", p.color_name},
+                                        {"shape", p.shape},
+                                        {"visible-fraction", p.visible_fraction}});
         if (auto known = r.belief(p.name)) known->equate(d);
         r.believe(d);
         PlanRuntime::current().record_designator(d, "perceptionResult");

@@ -10,8 +10,8 @@ namespace {
 thread_local Robot* g_robot = nullptr;
 }  // namespace
 
-Robot::Robot(World& world, Embodiment& body, Perception& perception, DecisionSources& decisions,
-             Situation situation, PlanConfig config)
+Robot::Robot(World& world, Embodiment& body, scenario::Perception& perception,
+             DecisionSources& decisions, Situation situation, PlanConfig config)
     : world_(&world),
       body_(&body),
       perception_(&perception),

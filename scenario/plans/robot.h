@@ -13,8 +13,8 @@
 
 #include "scenario/plans/decision_sources.h"
 #include "scenario/plans/designator.h"
-#include "scenario/plans/perception.h"
 #include "scenario/process/embodiment.h"
+#include "scenario/world/perception.h"
 #include "scenario/world/world.h"
 
 namespace autoexp::scenario::plans {
@@ -33,13 +33,13 @@ struct PlanConfig {
 /// Everything the plans of one episode act on. The references must outlive it.
 class Robot {
  public:
-  Robot(World& world, Embodiment& body, Perception& perception, DecisionSources& decisions,
-        Situation situation, PlanConfig config = {});
+  Robot(World& world, Embodiment& body, scenario::Perception& perception,
+        DecisionSources& decisions, Situation situation, PlanConfig config = {});
 
   World& world() { return *world_; }
   const KnowledgeBase& knowledge() const { return world_->knowledge(); }
   Embodiment& body() { return *body_; }
-  Perception& perception() { return *perception_; }
+  scenario::Perception& perception() { return *perception_; }
   DecisionSources& decisions() { return *decisions_; }
   const Situation& situation() const { return situation_; }
   const PlanConfig& config() const { return config_; }
@@ -61,7 +61,7 @@ class Robot {
  private:
   World* world_;
   Embodiment* body_;
-  Perception* perception_;
+  scenario::Perception* perception_;
   DecisionSources* decisions_;
   Situation situation_;
   PlanConfig config_;

@@ -11,9 +11,15 @@ StaticMap::StaticMap(const mjModel* m, const mjData* d) {
     const int body = m->geom_bodyid[g];
     if (m->body_weldid[body] != 0) continue;      // moves (robot, doors, objects)
     if ((m->geom_contype[g] & 1) == 0) continue;  // not furniture/walls
-    if (m->geom_type[g] == mjGEOM_PLANE) continue;
     const mjtNum* pos = d->geom_xpos + 3 * g;
     const mjtNum* mat = d->geom_xmat + 9 * g;
+    if (m->geom_type[g] == mjGEOM_PLANE) {
+      // walls: planes with a horizontal normal (the floor is skipped)
+      if (std::abs(mat[8]) > 0.5) continue;
+      const double n = std::hypot(mat[2], mat[5]);
+      walls_.push_back({pos[0], pos[1], mat[2] / n, mat[5] / n});
+      continue;
+    }
     const mjtNum* size = m->geom_size + 3 * g;
     if (pos[2] - (m->geom_type[g] == mjGEOM_BOX ? size[2] : m->geom_rbound[g]) > 0.5) {
       continue;  // high up (wall cabinets) does not block the base
@@ -44,6 +50,9 @@ StaticMap::StaticMap(const mjModel* m, const mjData* d) {
 }
 
 bool StaticMap::free(double x, double y, double radius) const {
+  for (const auto& w : walls_) {
+    if ((x - w.px) * w.nx + (y - w.py) * w.ny < radius) return false;
+  }
   for (const auto& b : boxes_) {
     const double dx = x - b.cx, dy = y - b.cy;
     const double lx = std::abs(dx * b.ux + dy * b.uy), ly = std::abs(-dx * b.uy + dy * b.ux);

@@ -20,7 +20,7 @@ class StaticMap {
   StaticMap(const mjModel* m, const mjData* d);
   /// True when a disc of `radius` around (x, y) touches no static box.
   bool free(double x, double y, double radius) const;
-  std::size_t size() const { return boxes_.size(); }
+  std::size_t size() const { return boxes_.size() + walls_.size(); }
 
  private:
   struct Box {
@@ -28,7 +28,12 @@ class StaticMap {
     double ux, uy;  // unit x axis in the plane
     double hx, hy;  // half extents along the box axes
   };
+  struct Wall {
+    double px, py;  // a point on the wall
+    double nx, ny;  // unit normal towards the room
+  };
   std::vector<Box> boxes_;
+  std::vector<Wall> walls_;
 };
 
 }  // namespace autoexp::scenario::plans::internal
