@@ -5,13 +5,13 @@ namespace autoexp::scenario::plans::internal {
 
 namespace {
 std::string owner_task() {
-  const PlanFrame* f = PlanRuntime::current().frame();
+  const PlanFrame* f = PlanRuntime::current().plan_frame();
   return f ? f->task_type() : std::string("TopLevel");
 }
 }  // namespace
 
 HandlingScope::HandlingScope()
-    : owner_(owner_task()), frame_(PlanRuntime::current(), "WithFailureHandling") {}
+    : owner_(owner_task()), frame_(PlanRuntime::current(), "WithFailureHandling", true) {}
 
 std::optional<std::string> HandlingScope::caught(const PlanFailure& failure) {
   frame_.failure_leaving(failure, false);

@@ -57,8 +57,15 @@ void PlanRuntime::record_equate(const Designator& earlier, const Designator& lat
 
 // --- PlanFrame ---
 
-PlanFrame::PlanFrame(PlanRuntime& runtime, std::string task_type)
-    : runtime_(&runtime), task_type_(std::move(task_type)) {
+PlanFrame* PlanRuntime::plan_frame() const {
+  for (auto it = frames_.rbegin(); it != frames_.rend(); ++it) {
+    if (!(*it)->handling()) return *it;
+  }
+  return nullptr;
+}
+
+PlanFrame::PlanFrame(PlanRuntime& runtime, std::string task_type, bool handling)
+    : runtime_(&runtime), task_type_(std::move(task_type)), handling_(handling) {
   if (runtime.recorder_) context_.emplace(runtime.recorder_->begin_context(task_type_));
   runtime.frames_.push_back(this);
 }
@@ -125,13 +132,13 @@ void PlanFrame::run_cleanups() {
 // --- free helpers ---
 
 void rtp(std::string_view name, recorder::ValueArg value) {
-  if (PlanFrame* f = PlanRuntime::current().frame()) {
+  if (PlanFrame* f = PlanRuntime::current().plan_frame()) {
     f->annotate(recorder::ParameterKind::kRtp, name, std::move(value));
   }
 }
 
 void note(std::string_view name, recorder::ValueArg value) {
-  if (PlanFrame* f = PlanRuntime::current().frame()) {
+  if (PlanFrame* f = PlanRuntime::current().plan_frame()) {
     f->annotate(recorder::ParameterKind::kAnnotation, name, std::move(value));
   }
 }

@@ -64,8 +64,10 @@ class PlanRuntime {
   FailureTaxonomy& taxonomy() { return taxonomy_; }
   const FailureTaxonomy& taxonomy() const { return taxonomy_; }
 
-  /// The innermost running plan frame, or nullptr at top level.
+  /// The innermost running frame (plan or failure handling), or nullptr at top level.
   PlanFrame* frame() const { return frames_.empty() ? nullptr : frames_.back(); }
+  /// The innermost running plan (failure-handling frames skipped), or nullptr.
+  PlanFrame* plan_frame() const;
   /// Task types of the running plans, outermost first.
   std::vector<std::string> task_stack() const;
 
@@ -92,13 +94,15 @@ class PlanRuntime {
 /// innermost one through rtp() and on_abandon().
 class PlanFrame {
  public:
-  PlanFrame(PlanRuntime& runtime, std::string task_type);
+  /// `handling`: a failure-handling construct rather than a plan (RTPs skip it).
+  PlanFrame(PlanRuntime& runtime, std::string task_type, bool handling = false);
   ~PlanFrame();
   PlanFrame(const PlanFrame&) = delete;
   PlanFrame& operator=(const PlanFrame&) = delete;
 
   const std::string& task_type() const { return task_type_; }
   PlanRuntime& runtime() const { return *runtime_; }
+  bool handling() const { return handling_; }
   /// The recorded context (nullptr without a recorder).
   recorder::ContextScope* context() { return context_ ? &*context_ : nullptr; }
 
@@ -129,11 +133,13 @@ class PlanFrame {
   };
   PlanRuntime* runtime_;
   std::string task_type_;
+  bool handling_ = false;
   std::optional<recorder::ContextScope> context_;
   std::vector<Cleanup> cleanups_;
 };
 
-/// Annotates an RTP (Relevant Task Parameter, thesis 5.5.1) on the innermost running plan.
+/// Annotates an RTP (Relevant Task Parameter, thesis 5.5.1) on the innermost running plan
+/// (inside a with_failure_handling body: on the plan around it).
 void rtp(std::string_view name, recorder::ValueArg value);
 /// Annotates a non-RTP note on the innermost running plan.
 void note(std::string_view name, recorder::ValueArg value);
