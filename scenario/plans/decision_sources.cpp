@@ -78,6 +78,20 @@ std::unique_ptr<ExperienceModels> load_experience_models(const std::filesystem::
   return std::make_unique<DirectoryModels>(name.empty() ? dir.string() : name);
 }
 
+nlohmann::json handle_stand_pose(const Container& c, const Vec3& handle, const std::string& arm,
+                                 double distance, double shoulder) {
+  const double n = std::hypot(c.handle_approach[0], c.handle_approach[1]);
+  const double ax = n > 1e-9 ? c.handle_approach[0] / n : 1.0;
+  const double ay = n > 1e-9 ? c.handle_approach[1] / n : 0.0;
+  const double yaw = std::atan2(ay, ax);
+  // The robot's left is (-ay, ax); the handle sits on the arm's side of the base centre.
+  const double side =
+      c.kind == Container::Kind::kPrismatic ? (arm == "left" ? shoulder : -shoulder) : 0.0;
+  return {{"x", handle[0] - distance * ax + side * ay},
+          {"y", handle[1] - distance * ay - side * ax},
+          {"yaw", yaw}};
+}
+
 DecisionSources::DecisionSources(const KnowledgeBase& kb, const ExperienceModels& experience,
                                  Rng& rng, HeuristicConfig config)
     : kb_(&kb), experience_(&experience), rng_(&rng), config_(config) {}
@@ -105,8 +119,10 @@ Lazy<ResidenceCandidate> DecisionSources::residence_locations(const Designator& 
   for (const auto& l : strings_of(object.properties().value("at", nlohmann::json()))) {
     add(l, 1.0, kFromTask);
   }
+  // The context may restrict the search to some places ("only look in the kitchen").
   if (const nlohmann::json* c = context_constraint("search-locations")) {
     for (const auto& l : strings_of(*c)) add(l, 1.0, kFromContext);
+    return Lazy<ResidenceCandidate>::from(std::move(all));
   }
   for (const auto& r : experience_->residence_locations(type, situation)) {
     add(r.location, r.prior, kFromExperience);
@@ -153,6 +169,7 @@ Lazy<BasePoseCandidate> DecisionSources::base_poses(const Designator& target, do
        experience_->base_poses(type, purpose, situation, *rng_, config_.base_samples)) {
     fixed.push_back(at_relative(x, y, e.distance, e.angle, e.yaw_offset, kFromExperience));
   }
+  from_pose(target.properties().value("knowledge-base-pose", nlohmann::json()), kFromKnowledge);
   // The heuristic: a Gaussian around the point, rejected outside the reach ring.
   const bool look = purpose == "look";
   const double sigma = look ? config_.look_sigma : config_.base_sigma;

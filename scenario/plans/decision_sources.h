@@ -113,6 +113,15 @@ struct HeuristicConfig {
   int placement_samples = 24;  ///< placements drawn uniformly from the destination region
 };
 
+/// Where to stand to operate a container's handle with `arm` (the semantic map's knowledge
+/// layer): `distance` behind the handle at `handle` (world; closed or current position)
+/// against the gripper's approach, facing along it; for drawers the handle is in front of that
+/// arm's shoulder (`shoulder` to the side), for doors straight ahead (the embodiment evades
+/// the swinging door). Returns {"x", "y", "yaw"} (m, rad).
+nlohmann::json handle_stand_pose(const Container& container, const Vec3& handle,
+                                 const std::string& arm, double distance = 0.70,
+                                 double shoulder = 0.19);
+
 /// The decision interface of the plans.
 class DecisionSources {
  public:
@@ -130,9 +139,9 @@ class DecisionSources {
   }
 
   /// Places to search an object (4.3.5 possible-residence-locations): the designator's "at"
-  /// (task), the "search-locations" constraint (context), learned priors (experience), the
-  /// type's usual locations in knowledge-base order (knowledge), then every other location
-  /// it fits in (heuristic). Each location once.
+  /// (task), the "search-locations" constraint (context; when present only these places are
+  /// searched), learned priors (experience), the type's usual locations in knowledge-base
+  /// order (knowledge), then every other location it fits in (heuristic). Each location once.
   Lazy<ResidenceCandidate> residence_locations(const Designator& object,
                                                const Situation& situation);
 

@@ -99,14 +99,35 @@ std::vector<std::string> allowed_arms(const nlohmann::json& variance) {
   return out;
 }
 
-nlohmann::json task_json(const Task& t) {
+/// The kitchen's objects (name, type, role, start location) and the robot start, as metadata.
+nlohmann::json scene_json(const SceneSpec& scene) {
+  nlohmann::json objects = nlohmann::json::array();
+  for (const auto& o : scene.objects) {
+    objects.push_back({{"name", o.name},
+                       {"type", o.type},
+                       {"role", o.role},
+                       {"location", o.location},
+                       {"usual", o.usual},
+                       {"position", {o.position[0], o.position[1], o.position[2]}},
+                       {"yaw", o.yaw}});
+  }
+  return {{"objects", objects},
+          {"robot-start", {scene.robot_start[0], scene.robot_start[1], scene.robot_start[2]}}};
+}
+
+nlohmann::json task_json(const Task& t, const nlohmann::json& object_properties) {
   nlohmann::json destination = {{"table", t.destination.table},
                                 {"seat", t.destination.seat},
                                 {"person", t.destination.person},
                                 {"regions", t.destination.regions},
                                 {"anywhere", t.destination.anywhere}};
-  return {{"object",
-           Designator::object({{"type", t.object.type}, {"label", t.object.label}}).to_json()},
+  nlohmann::json object = {{"type", t.object.type}, {"label", t.object.label}};
+  if (object_properties.contains(t.object.type)) {
+    for (const auto& [key, value] : object_properties.at(t.object.type).items()) {
+      object[key] = value;
+    }
+  }
+  return {{"object", Designator::object(object).to_json()},
           {"destination", Designator::location(destination).to_json()}};
 }
 
@@ -194,10 +215,11 @@ EpisodeResult run_episode(const EpisodeOptions& options) {
   Perception perception(world, stream_seed(options.seed, "perception"));
   Rng decision_rng(stream_seed(options.seed, "decisions"));
   DecisionSources decisions(kb, *experience, decision_rng);
-  // The location costmaps avoid the semantic map's furniture (inscribed base radius).
+  // The location costmaps avoid the semantic map's furniture and closed containers (a disc
+  // between the base's inscribed and circumscribed radius).
   const internal::StaticMap static_map(world.model(), world.data());
   decisions.set_free_space(
-      [&static_map](double x, double y) { return static_map.free(x, y, 0.40); });
+      [&static_map](double x, double y) { return static_map.free(x, y, 0.45); });
   Situation situation = {{"attendants", setup.problem.attendants},
                          {"day", setup.problem.day},
                          {"meal", setup.problem.meal},
@@ -211,11 +233,10 @@ EpisodeResult run_episode(const EpisodeOptions& options) {
   ro.episode_db = options.out / "episode.db";
   if (std::filesystem::exists(ro.episode_db)) std::filesystem::remove(ro.episode_db);
   ro.clock = [&world] { return world.time(); };
-  ro.metadata = {{"seed", std::to_string(options.seed)},
-                 {"variance", options.variance.dump()},
-                 {"models", experience->version()},
-                 {"problem", to_json(setup.problem).dump()},
-                 {"worker", "tablesetter"}};
+  ro.metadata = {
+      {"seed", std::to_string(options.seed)},    {"variance", options.variance.dump()},
+      {"models", experience->version()},         {"problem", to_json(setup.problem).dump()},
+      {"scene", scene_json(setup.scene).dump()}, {"worker", "tablesetter"}};
   recorder::Recorder recorder(std::move(ro));
 
   EpisodeResult result;
@@ -228,8 +249,11 @@ EpisodeResult run_episode(const EpisodeOptions& options) {
     RobotScope scope(robot);
     say("running");
     nlohmann::json action = {{"to", "set-table"}, {"tasks", nlohmann::json::array()}};
-    for (const auto& t : setup.tasks) action["tasks"].push_back(task_json(t));
+    for (const auto& t : setup.tasks) {
+      action["tasks"].push_back(task_json(t, options.object_properties));
+    }
     if (!arms.empty()) action["allowed-arms"] = arms;
+    if (!options.context.empty()) action["context"] = options.context;
     nlohmann::json outcomes;
     try {
       outcomes = set_table(Designator::action(action));
@@ -253,6 +277,10 @@ EpisodeResult run_episode(const EpisodeOptions& options) {
       result.tasks.push_back(r);
     }
     result.outcome = first_failure.empty() ? "success" : "failed: " + first_failure;
+    for (const auto& c : kb.containers()) {
+      if (world.is_open(c)) result.open_containers.push_back(c);
+    }
+    recorder.set_metadata("containers-open", nlohmann::json(result.open_containers).dump());
     recorder.set_metadata("tasks", result.tasks.dump());
     recorder.set_metadata("tasks-placed",
                           fmt::format("{}/{}", result.tasks_placed, result.tasks_total));

@@ -37,6 +37,11 @@ struct EpisodeOptions {
   bool export_files = false;
   /// Called with each checklist line ("world ready", "running"); the caller prints it.
   std::function<void(const std::string&)> progress;
+  /// Task description details per object type, merged into each task's object designator
+  /// (e.g. {"cup": {"base-pose": {"x": 0.5, "y": 1.3}}}).
+  nlohmann::json object_properties = nlohmann::json::object();
+  /// Extra with_context constraints around set-table (e.g. {"search-locations": [...]}).
+  nlohmann::json context = nlohmann::json::object();
   /// Plan settings.
   PlanConfig plan;
   /// Called once per simulation step after the world stepped (tests inject world events).
@@ -53,10 +58,11 @@ struct EpisodeResult {
   nlohmann::json problem;  ///< attendants, day, meal, table
   nlohmann::json tasks;    ///< per task: object-type, placed, object, failure, in-region
   int tasks_total = 0;
-  int tasks_placed = 0;                 ///< tasks whose object rests upright in its region
-  double simulated_time = 0;            ///< s
-  double wall_time = 0;                 ///< s (measured, never decided on)
-  std::map<std::string, int> failures;  ///< thrown failures by class
+  int tasks_placed = 0;                      ///< tasks whose object rests upright in its region
+  double simulated_time = 0;                 ///< s
+  double wall_time = 0;                      ///< s (measured, never decided on)
+  std::map<std::string, int> failures;       ///< thrown failures by class
+  std::vector<std::string> open_containers;  ///< containers open at the end (ground truth)
   std::filesystem::path episode_db;
 };
 

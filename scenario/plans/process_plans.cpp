@@ -163,6 +163,16 @@ const Plan<void(const Designator&)> move_arm{
                                                : body.grasp(a, object, frame));
         return;
       }
+      if (motion == "retract") {
+        // Straight back along the TCP's approach axis, unchecked (the hand may be touching
+        // what it worked on), then park.
+        const Pose tcp = planner::site_pose(body.data(), body.robot().arm(a).tcp_site);
+        const Pose back =
+            tcp * planner::make_pose(Eigen::Vector3d(-0.12, 0, 0), Eigen::Quaterniond::Identity());
+        throw_on_failure(body.move_linear(a, back, "retract", false));
+        throw_on_failure(body.park(a));
+        return;
+      }
       throw std::invalid_argument("move_arm: unknown motion '" + motion + "'");
     }};
 

@@ -39,9 +39,10 @@ extern const Plan<std::vector<Designator>(const Designator&)> perceive_objects;
 
 /// Open the gripper of `arm`.
 extern const Plan<void(const std::string&)> open_gripper;
-/// An arm motion described by an action designator: "arm", "motion" (pre-grasp | grasp),
-/// "object" (name) and "grasp-frame" (the grasp in the object frame: position [3], approach
-/// [3], closing [3]).
+/// An arm motion described by an action designator: "arm", "motion" (pre-grasp | grasp |
+/// retract), "object" (name) and "grasp-frame" (the grasp in the object frame: position [3],
+/// approach [3], closing [3]). "retract" moves the TCP 0.12 m straight back along its approach
+/// axis without collision checks (out of contact) and parks the arm.
 extern const Plan<void(const Designator&)> move_arm;
 /// Close the gripper of `arm` on the named object (enclose; fails when the fingers miss).
 extern const Plan<void(const std::string&, const std::string&)> close_gripper;

@@ -24,7 +24,7 @@ struct PlanConfig {
   int search_retries = 1;             ///< looks again at a place after a miss (perception noise)
   int grasp_retries = 1;              ///< same grasp again after a manipulation failure
   int regrasp_retries = 2;            ///< re-grasps of a lost object during transport
-  int placement_base_poses = 4;       ///< base poses tried per placement attempt
+  int placement_attempts = 6;         ///< spots (each approached anew) tried per placement
   double torso_height = 0.25;         ///< torso lift used while working (m)
   double placement_clearance = 0.02;  ///< free margin around a placed object's footprint
   double placement_lift = 0.002;      ///< put-down height above the surface (m)

@@ -56,13 +56,10 @@ void annotate_relative_pose(double ox, double oy, double object_yaw) {
   rtp("torso-height", robot().world().joint_position("torso_lift_joint"));
 }
 
-/// The first valid arm that holds nothing, or "".
+/// The first valid arm (with_context "valid-arms") that holds nothing, or "".
 std::string free_arm() {
   Robot& r = robot();
   for (const auto& arm : DecisionSources::valid_arms(r.arms())) {
-    if (r.body().held_object(r.body().arm(arm)).empty()) return arm;
-  }
-  for (const auto& arm : r.arms()) {
     if (r.body().held_object(r.body().arm(arm)).empty()) return arm;
   }
   return {};
@@ -77,17 +74,46 @@ std::string holding_arm(const std::string& object) {
   return {};
 }
 
+/// Backs every arm that holds nothing and is not parked out of contact and parks it.
+void retract_empty_arms() {
+  Robot& r = robot();
+  for (const auto& arm : r.arms()) {
+    const int a = r.body().arm(arm);
+    if (!r.body().held_object(a).empty()) continue;
+    const planner::RobotModel& model = r.body().robot();
+    if ((model.arm_positions(r.body().data(), a) - model.arm(a).park).cwiseAbs().maxCoeff() <
+        0.05) {
+      continue;  // parked
+    }
+    with_failure_handling(
+        [&] {
+          move_arm(Designator::action({{"arm", arm}, {"motion", "retract"}}));
+        },
+        on<ManipulationFailure>("leave", [](const auto&) { return Recovery::kGiveUp; }));
+  }
+}
+
 /// Drives to the first reachable base pose of `poses` for acting on something; returns it.
 BasePoseCandidate approach(Lazy<BasePoseCandidate> poses, const std::string& for_what) {
   if (!poses.has_solutions()) {
     throw SolutionsExhausted("no base pose to approach " + for_what, {{"location", for_what}});
   }
   BasePoseCandidate chosen = poses.next_solution();
+  RetryCounter retract(1);
   with_failure_handling(
       [&] {
         annotate_base(chosen);
         navigate(base_designator(chosen, for_what));
       },
+      // An empty arm that cannot be parked (left touching a door or drawer): back it out.
+      on<PlanningFailed>("retract-arms",
+                         [&](const auto&) {
+                           if (retract.do_retry() == Recovery::kEscalate) {
+                             return Recovery::kEscalate;
+                           }
+                           retract_empty_arms();
+                           return Recovery::kRetry;
+                         }),
       on<NavigationFailure>("next-base-pose", [&](const auto&) {
         if (!poses.has_solutions()) return Recovery::kEscalate;
         chosen = poses.next_solution();
@@ -151,21 +177,30 @@ const Plan<Designator(const Designator&, const Designator&)> inspect_location{
       rtp("container-state", location.is_container()
                                  ? (r.world().is_open(location.container) ? "open" : "closed")
                                  : "none");
-      // Approach the place: a pose from which the region can be seen (and reached).
-      const BasePoseCandidate stand = approach(
-          r.decisions().base_poses(where, region.position[0], region.position[1],
-                                   location.is_container() ? "grasp" : "look", r.situation()),
-          name);
-      (void)stand;
+      // Approach the place: a pose from which the region can be seen (and reached); for a
+      // closed container the semantic map's stand pose at its handle comes first.
+      const bool closed = location.is_container() && !r.world().is_open(location.container);
+      const std::string arm = closed ? free_arm() : std::string();
+      if (closed && arm.empty()) {
+        throw ArticulationFailed("no free arm to open " + location.container, {{"location", name}});
+      }
+      Designator target = where;
+      if (closed) {
+        const Container& c = r.knowledge().container(location.container);
+        target = where.with("knowledge-base-pose", handle_stand_pose(c, c.handle_position, arm));
+      }
+      approach(r.decisions().base_poses(target, region.position[0], region.position[1],
+                                        location.is_container() ? "grasp" : "look", r.situation()),
+               name);
       // Open its container if needed; closed again if the object is not found here.
       CleanupHandle close_again;
-      if (location.is_container() && !r.world().is_open(location.container)) {
-        const std::string arm = free_arm();
-        if (arm.empty()) {
-          throw ArticulationFailed("no free arm to open " + location.container,
-                                   {{"location", name}});
-        }
-        open_container(location.container, arm, 1.0);
+      if (closed) {
+        // Drawers all the way (their inside comes out from under the counter top), doors as far
+        // as the inside is accessible with a margin (knowledge base).
+        const Container& c = r.knowledge().container(location.container);
+        open_container(
+            location.container, arm,
+            c.kind == Container::Kind::kPrismatic ? 1.0 : std::min(1.0, c.open_degree + 0.1));
         const std::string container = location.container;
         close_again =
             on_abandon("close " + container, [container, arm] { close_container(container, arm); });
@@ -266,8 +301,26 @@ const Plan<Designator(const Designator&)> fetch_object{
       const double seen_yaw = found.at("pose").at("yaw").get<double>();
       scene.add_object(
           name, planner::make_pose_rpy(Eigen::Vector3d(at[0], at[1], at[2]), 0, 0, seen_yaw));
+      // Where the robot stands after finding the object (in front of the opened drawer, say)
+      // comes first when the object is within reach from there.
       Lazy<BasePoseCandidate> bases =
           r.decisions().base_poses(found, at[0], at[1], "grasp", r.situation());
+      {
+        const Vec3 here = r.world().base_pose();
+        const double d = std::hypot(here[0] - at[0], here[1] - at[1]);
+        const HeuristicConfig& h = r.decisions().config();
+        if (!found.has("base-pose") && d >= h.reach_min && d <= h.reach_max) {
+          BasePoseCandidate c;
+          c.distance = d;
+          c.angle = std::atan2(here[1] - at[1], here[0] - at[0]);
+          c.yaw_offset = wrap(here[2] - wrap(c.angle + M_PI));
+          c.x = here[0];
+          c.y = here[1];
+          c.yaw = here[2];
+          c.source = "current";
+          bases = Lazy<BasePoseCandidate>::from({c}).then(bases);
+        }
+      }
       if (!bases.has_solutions()) {
         throw SolutionsExhausted("no base pose for " + name, {{"object-type", type}});
       }
@@ -486,6 +539,10 @@ const Plan<void(const Designator&, const Designator&)> place_object{
       }
       PlacementCandidate spot = spots.next_solution();
       const Pose in_hand = r.world().object_pose(name);
+      // After a failed put-down the next spot is approached anew (the arm may not reach it
+      // from here either); at most placement_attempts spots are tried.
+      bool reapproach = false;
+      RetryCounter attempts(r.config().placement_attempts - 1);
       with_failure_handling(
           [&] {
             const Vec3 w = to_world(f, spot.x, spot.y);
@@ -496,8 +553,9 @@ const Plan<void(const Designator&, const Designator&)> place_object{
             const Vec3 base = r.world().base_pose();
             const double d = std::hypot(base[0] - w[0], base[1] - w[1]);
             const HeuristicConfig& h = r.decisions().config();
-            if (d < h.reach_min || d > h.reach_max) {
-              approach(r.decisions().base_poses(object, w[0], w[1], "place", r.situation()),
+            if (reapproach || d < h.reach_min || d > h.reach_max) {
+              approach(r.decisions().base_poses(destination.with("type", type), w[0], w[1], "place",
+                                                r.situation()),
                        destination.text("seat", f.table_location));
             }
             annotate_relative_pose(w[0], w[1], f.yaw);
@@ -512,14 +570,18 @@ const Plan<void(const Designator&, const Designator&)> place_object{
           },
           on<ManipulationFailure>("next-placement",
                                   [&](const PlanFailure&) {
-                                    if (!holding_arm(name).empty() && spots.has_solutions()) {
-                                      spot = spots.next_solution();
-                                      return Recovery::kRetry;
+                                    if (holding_arm(name).empty() || !spots.has_solutions() ||
+                                        attempts.do_retry() == Recovery::kEscalate) {
+                                      return Recovery::kEscalate;
                                     }
-                                    return Recovery::kEscalate;
+                                    spot = spots.next_solution();
+                                    reapproach = true;
+                                    return Recovery::kRetry;
                                   }),
           on<NavigationFailure>("next-placement", [&](const PlanFailure&) {
-            if (!spots.has_solutions()) return Recovery::kEscalate;
+            if (!spots.has_solutions() || attempts.do_retry() == Recovery::kEscalate) {
+              return Recovery::kEscalate;
+            }
             spot = spots.next_solution();
             return Recovery::kRetry;
           }));
@@ -538,9 +600,16 @@ const Plan<void()> close_open_containers{
               const Container& c = r.knowledge().container(container);
               const std::string arm = free_arm();
               if (arm.empty()) throw ArticulationFailed("no free arm", {{"location", container}});
-              approach(r.decisions().base_poses(Designator::location({{"name", container}}),
-                                                c.handle_position[0], c.handle_position[1], "grasp",
-                                                r.situation()),
+              // A drawer's handle has moved out with it; a door is closed from where it was
+              // opened.
+              const Vec3 handle = c.kind == Container::Kind::kPrismatic
+                                      ? r.world().site_pose(c.handle_site).position
+                                      : c.handle_position;
+              approach(r.decisions().base_poses(
+                           Designator::location(
+                               {{"name", container},
+                                {"knowledge-base-pose", handle_stand_pose(c, handle, arm)}}),
+                           handle[0], handle[1], "grasp", r.situation()),
                        container);
               close_container(container, arm);
             },
@@ -583,6 +652,9 @@ const Plan<nlohmann::json(const Designator&)> set_table{
       Robot& r = robot();
       Constraints constraints;
       if (action.has("allowed-arms")) constraints["valid-arms"] = action.at("allowed-arms");
+      if (action.has("context")) {
+        for (const auto& [key, value] : action.at("context").items()) constraints[key] = value;
+      }
       return with_context(constraints, [&] {
         nlohmann::json results = nlohmann::json::array();
         const nlohmann::json tasks = action.properties().value("tasks", nlohmann::json::array());

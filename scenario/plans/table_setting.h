@@ -53,7 +53,8 @@ extern const Plan<Designator(const Designator&, const Designator&)> fetch_and_pl
 
 /// set-table ("SettingATable"): an action designator with "tasks" (a list of {"object":
 /// object designator JSON, "destination": location designator JSON}) and optionally
-/// "allowed-arms" (with_context valid-arms for everything below). Runs every task, gives up
+/// "allowed-arms" (with_context valid-arms for everything below) and "context" (further
+/// with_context constraints, e.g. "search-locations"). Runs every task, gives up
 /// a task that fails (recorded) and goes on; closes containers left open. Returns one entry
 /// per task: {"object-type", "placed" (bool), "object" (name or ""), "failure" (class or "")}.
 extern const Plan<nlohmann::json(const Designator&)> set_table;

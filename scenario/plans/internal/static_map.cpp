@@ -9,8 +9,11 @@ namespace autoexp::scenario::plans::internal {
 StaticMap::StaticMap(const mjModel* m, const mjData* d) {
   for (int g = 0; g < m->ngeom; ++g) {
     const int body = m->geom_bodyid[g];
-    if (m->body_weldid[body] != 0) continue;      // moves (robot, doors, objects)
-    if ((m->geom_contype[g] & 1) == 0) continue;  // not furniture/walls
+    // Furniture and walls (bit 1, welded to the world), and the closed drawers and doors (bit
+    // 32) in front of it; not the robot or the objects.
+    const bool furniture = m->body_weldid[body] == 0 && (m->geom_contype[g] & 1) != 0;
+    const bool container = (m->geom_contype[g] & 32) != 0;
+    if (!furniture && !container) continue;
     const mjtNum* pos = d->geom_xpos + 3 * g;
     const mjtNum* mat = d->geom_xmat + 9 * g;
     if (m->geom_type[g] == mjGEOM_PLANE) {

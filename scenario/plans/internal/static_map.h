@@ -1,8 +1,9 @@
 // The kitchen's static occupancy (the semantic map's furniture and walls as the robot knows
-// them before an episode): ground-plane boxes of every static collision geom of the model,
+// them before an episode): ground-plane boxes of every static collision geom of the model and
+// of the drawers and doors at their pose when the map is made (closed),
 // used to reject base poses inside furniture when sampling location costmaps. Movable things
-// (chairs, floor obstacles, open doors and drawers, objects) are not in it: navigation finds
-// them. Metres, world frame.
+// (chairs, floor obstacles, objects, the swept area of opening doors) are not in it:
+// navigation finds them. Metres, world frame.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -16,7 +17,7 @@ namespace autoexp::scenario::plans::internal {
 class StaticMap {
  public:
   /// Collects the static geoms of `m` (bodies welded to the world, collision bit 1, no
-  /// planes) at the poses of `d`.
+  /// planes) and the drawer/door geoms (bit 32) at the poses of `d`.
   StaticMap(const mjModel* m, const mjData* d);
   /// True when a disc of `radius` around (x, y) touches no static box.
   bool free(double x, double y, double radius) const;

@@ -1,16 +1,25 @@
 // Table-setting plans in small scenes of the real MuJoCo kitchen: a cup fetched from a counter
 // and placed at its seat, the recorded hierarchy, a context constraint obeyed by plans that
-// never received it, and determinism (the same seed gives a byte-identical task tree).
+// never received it, a knife from a closed drawer (opened and closed again), an absent object
+// (object-not-found, escalated and recorded), a blocked base pose, a dropped cup re-grasped,
+// and determinism (the same seed gives a byte-identical task tree).
 #include <catch2/catch.hpp>
 
 #include <sqlite3.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <functional>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "recorder/episode_data.h"
 #include "recorder/export.h"
+#include "scenario/knowledge/knowledge.h"
 #include "scenario/plans/episode.h"
+#include "scenario/world/scene_sampler.h"
 #include "test_episode.h"
 
 namespace autoexp::scenario::plans {
@@ -120,6 +129,248 @@ TEST_CASE("table setting: a cup is fetched from a counter and placed at its seat
   CHECK(test::find_parameter(data, place->id, "placement-x"));
   // The failure taxonomy was written next to the episode.
   CHECK(std::filesystem::exists(dir.path() / "failure_taxonomy.json"));
+}
+
+// The contexts of a type, in order.
+std::vector<const recorder::ContextRecord*> contexts_of(const recorder::EpisodeData& data,
+                                                        const std::string& type) {
+  std::vector<const recorder::ContextRecord*> out;
+  for (const auto& c : data.contexts) {
+    if (c.task_type == type) out.push_back(&c);
+  }
+  return out;
+}
+
+const KitchenLayout& layout() {
+  static const KnowledgeBase kb = KnowledgeBase::load(KnowledgeBase::default_dir());
+  static const KitchenLayout l(kb);
+  return l;
+}
+
+TEST_CASE("table setting: a closed drawer is opened for a knife, searched, and closed again",
+          "[plans][episode][drawer]") {
+  test::TempDir dir("drawer");
+  EpisodeOptions options = small_episode(dir.path(), 5);
+  const KitchenLayout::Frame& inside = layout().region("island_drawer_left");
+  options.scene = SceneSpec{};
+  options.scene->objects.push_back({"butter_knife_0", "butter_knife", "island_drawer_left",
+                                    inside.pos, inside.yaw, true, "needed"});
+  Task knife;
+  knife.object = {"butter_knife", "ButterKnife"};
+  knife.destination = cup_task().destination;
+  knife.destination.regions = {"left"};
+  options.tasks = std::vector<Task>{knife};
+  // Only the drawer is searched (a context constraint), so the test stays small.
+  options.context = {{"search-locations", {"island_drawer_left"}}};
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  const recorder::EpisodeData data = load(result.episode_db);
+  const auto opened = contexts_of(data, "OpeningAContainer");
+  const auto closed = contexts_of(data, "ClosingAContainer");
+  REQUIRE(!opened.empty());
+  CHECK(*opened.front()->success);
+  REQUIRE(!closed.empty());
+  // Closed again after the knife was taken out, and nothing is left open.
+  CHECK(*closed.back()->success);
+  CHECK(closed.back()->start_sim >= *opened.front()->end_sim);
+  const auto* pick = test::find_context(data, "PickingUpAnObject");
+  REQUIRE(pick);
+  const auto* state = test::find_parameter(data, pick->id, "container-state");
+  REQUIRE(state);
+  CHECK(std::get<std::string>(state->value) == "open");
+  CHECK(result.open_containers.empty());
+  // (Whether the knife then reaches the table depends on the grasps the embodiment finds
+  // into the drawer; the outcome is recorded either way.)
+  CHECK(data.outcome == result.outcome);
+}
+
+TEST_CASE("table setting: an absent object gives object-not-found, escalated and recorded",
+          "[plans][episode][absent]") {
+  test::TempDir dir("absent");
+  EpisodeOptions options = small_episode(dir.path(), 7);
+  Task bowl;
+  bowl.object = {"bowl", "Bowl"};
+  bowl.destination = cup_task().destination;
+  bowl.destination.regions = {"center"};
+  options.tasks = std::vector<Task>{bowl};
+  options.context = {{"search-locations", {"island_right", "sink_area"}}};
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  CHECK(result.outcome == "failed: ObjectNotFound");
+  REQUIRE(result.tasks.size() == 1);
+  CHECK(result.tasks[0]["failure"] == "ObjectNotFound");
+  CHECK(result.tasks_placed == 0);
+  const recorder::EpisodeData data = load(result.episode_db);
+  CHECK(data.outcome == "failed: ObjectNotFound");
+  // Both places were inspected (each looked at twice), nothing was picked up.
+  CHECK(test::count_contexts(data, "InspectingLocation") == 2);
+  CHECK(test::count_contexts(data, "PickingUpAnObject") == 0);
+  // Thrown by perception, rethrown (escalated) by the failure handling of the search and of
+  // fetch-and-place, caught and given up by set-table.
+  std::map<std::int64_t, const recorder::ContextRecord*> by_id;
+  for (const auto& c : data.contexts) by_id[c.id] = &c;
+  auto owner = [&](std::int64_t id) {
+    const auto* c = by_id.at(id);
+    return c->task_type == "WithFailureHandling" ? by_id.at(c->parent_id)->task_type : c->task_type;
+  };
+  int thrown_by_perception = 0;
+  for (const auto& f : data.failures) {
+    CHECK(f.failure_class == "ObjectNotFound");
+    thrown_by_perception += by_id.at(f.context_id)->task_type == "PerceivingObjects";
+  }
+  CHECK(thrown_by_perception == 4);
+  std::set<std::string> rethrown_by, caught_by;
+  for (const auto& h : data.failure_handling) {
+    (h.action == recorder::FailureAction::kRethrown ? rethrown_by : caught_by)
+        .insert(owner(h.context_id));
+  }
+  CHECK(rethrown_by.count("FindingObjects"));
+  CHECK(rethrown_by.count("FetchAndPlace"));
+  CHECK(caught_by.count("SettingATable"));
+  const auto* fetch_and_place = test::find_context(data, "FetchAndPlace");
+  REQUIRE(fetch_and_place);
+  CHECK_FALSE(*fetch_and_place->success);
+  CHECK(fetch_and_place->failure_class == "ObjectNotFound");
+  CHECK(*test::find_context(data, "SettingATable")->success);
+}
+
+TEST_CASE("table setting: a blocked base pose is handled by another sample",
+          "[plans][episode][blocked]") {
+  test::TempDir dir("blocked");
+  EpisodeOptions options = small_episode(dir.path(), 3);
+  // The task says where to stand to grasp the cup, but a laundry basket (a floor obstacle the
+  // semantic map does not know) stands there.
+  const ObjectInstance cup = options.scene->objects.front();
+  const double bx = cup.position[0], by = cup.position[1] - 0.70;
+  options.object_properties = {{"cup", {{"base-pose", {{"x", bx}, {"y", by}}}}}};
+  options.scene->objects.push_back({"laundry_basket_0",
+                                    "laundry_basket",
+                                    "floor",
+                                    {bx + 0.45, by, 0.0005},
+                                    0.0,
+                                    true,
+                                    "obstacle"});
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  const recorder::EpisodeData data = load(result.episode_db);
+  const auto* fetch = test::find_context(data, "FetchingAnObject");
+  REQUIRE(fetch);
+  // The first navigation of the fetch went to the task's pose and failed; a later one worked.
+  std::vector<const recorder::ContextRecord*> drives;
+  std::function<void(std::int64_t)> collect = [&](std::int64_t parent) {
+    for (const auto& c : data.contexts) {
+      if (c.parent_id != parent) continue;
+      if (c.task_type == "FindingObjects") continue;
+      if (c.task_type == "Navigate") drives.push_back(&c);
+      collect(c.id);
+    }
+  };
+  collect(fetch->id);
+  REQUIRE(drives.size() >= 2);
+  CHECK_FALSE(*drives.front()->success);
+  CHECK(drives.front()->failure_class == "LocationNotReached");
+  // Another sample was reached and the fetch went on to pick up from there.
+  const auto reached = std::find_if(drives.begin() + 1, drives.end(),
+                                    [](const recorder::ContextRecord* c) { return *c->success; });
+  REQUIRE(reached != drives.end());
+  bool picked_after = false;
+  for (const auto& c : data.contexts) {
+    picked_after =
+        picked_after || (c.task_type == "PickingUpAnObject" && c.start_sim >= *(*reached)->end_sim);
+  }
+  CHECK(picked_after);
+  bool task_source = false;
+  for (const auto& p : data.parameters) {
+    if (p.name == "base-source" && std::holds_alternative<std::string>(p.value) &&
+        std::get<std::string>(p.value) == "task") {
+      task_source = true;
+    }
+  }
+  CHECK(task_source);
+}
+
+TEST_CASE("table setting: a cup dropped during transport is found and re-grasped",
+          "[plans][episode][dropped]") {
+  test::TempDir dir("dropped");
+  EpisodeOptions options = small_episode(dir.path(), 3);
+  // The grasp gives way once, 0.4 m into the drive to the table (a world event).
+  std::optional<Vec3> grasped_at;
+  bool dropped = false;
+  options.on_step = [&](World& world) {
+    if (dropped) return;
+    mjModel* m = world.model();
+    const int cup = mj_name2id(m, mjOBJ_BODY, "cup_0");
+    for (int e = 0; e < m->neq; ++e) {
+      if (m->eq_type[e] != mjEQ_WELD || !m->eq_active[e]) continue;
+      if (m->eq_obj1id[e] != cup && m->eq_obj2id[e] != cup) continue;
+      // The hand holds the cup (the embodiment's grasp weld).
+      const Vec3 base = world.base_pose();
+      if (!grasped_at) grasped_at = base;
+      if (std::hypot(base[0] - (*grasped_at)[0], base[1] - (*grasped_at)[1]) > 0.4) {
+        m->eq_active[e] = 0;
+        dropped = true;
+      }
+    }
+  };
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  REQUIRE(dropped);
+  const recorder::EpisodeData data = load(result.episode_db);
+  const auto* transport = test::find_context(data, "TransportingAnObject");
+  REQUIRE(transport);
+  bool lost = false;
+  for (const auto& f : data.failures) lost = lost || f.failure_class == "ObjectLost";
+  CHECK(lost);
+  // The re-grasp is a fetch inside the transport.
+  int fetches_inside = 0;
+  for (const auto& c : data.contexts) {
+    if (c.task_type != "FetchingAnObject") continue;
+    for (std::int64_t id = c.parent_id; id != 0;
+         id = data.contexts.at(static_cast<std::size_t>(id - 1)).parent_id) {
+      if (id == transport->id) ++fetches_inside;
+    }
+  }
+  CHECK(fetches_inside == 1);
+  // The re-grasp searched for the cup where it fell (near the robot) before anything else.
+  const auto* regrasp = test::find_context(data, "PerceivingObjects");
+  for (const auto& c : data.contexts) {
+    if (c.task_type == "PerceivingObjects" && c.parent_id != 0 &&
+        c.start_sim > transport->start_sim) {
+      regrasp = &c;
+      break;
+    }
+  }
+  REQUIRE(regrasp);
+  CHECK(*regrasp->success);
+}
+
+TEST_CASE("table setting: a full episode (Mary, Wednesday breakfast) runs to its end",
+          "[plans][episode][full]") {
+  test::TempDir dir("full");
+  EpisodeOptions options;
+  options.seed = 1;
+  options.out = dir.path();
+  options.variance = {
+      {"attendants", {"mary"}}, {"dayoftheweek", "wednesday"}, {"mealtime", "breakfast"}};
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  CHECK(result.problem["attendants"] == nlohmann::json{"mary"});
+  REQUIRE(result.tasks_total >= 2);  // Mary's breakfast: several objects
+  REQUIRE(static_cast<int>(result.tasks.size()) == result.tasks_total);
+  const recorder::EpisodeData data = load(result.episode_db);
+  CHECK(data.complete);
+  CHECK(data.outcome == result.outcome);
+  CHECK(test::count_contexts(data, "FetchAndPlace") >= result.tasks_total);
+  CHECK(test::count_contexts(data, "ClosingContainers") == 1);
+  // Every context ended; the root is set-table; the kitchen is in the metadata.
+  for (const auto& c : data.contexts) CHECK(c.end_sim.has_value());
+  CHECK(test::find_context(data, "SettingATable")->parent_id == 0);
+  bool scene = false;
+  for (const auto& [key, value] : data.metadata) scene = scene || key == "scene";
+  CHECK(scene);
+  for (const auto& t : result.tasks) {
+    CHECK(t["placed"].get<bool>() == t["failure"].get<std::string>().empty());
+  }
 }
 
 TEST_CASE("table setting: the same seed gives a byte-identical task tree", "[plans][episode]") {

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -15,7 +16,8 @@
 
 namespace autoexp::scenario::plans::test {
 
-/// A fresh directory under the system temp directory, removed when destroyed.
+/// A fresh directory under the system temp directory, removed when destroyed (kept when
+/// AUTOEXP_KEEP_TEST_DIRS is set).
 class TempDir {
  public:
   explicit TempDir(const std::string& name) {
@@ -27,6 +29,7 @@ class TempDir {
     std::filesystem::create_directories(path_);
   }
   ~TempDir() {
+    if (std::getenv("AUTOEXP_KEEP_TEST_DIRS")) return;  // for looking at a failed episode
     std::error_code ec;
     std::filesystem::remove_all(path_, ec);
   }
