@@ -21,6 +21,10 @@ namespace autoexp::planner {
 /// Settings of a planning scene.
 struct PlanningSceneConfig {
   double padding = 0.01;  ///< safety distance (m) between robot/attached geoms and the rest
+  /// Robot links may overlap each other this deep (m) before it counts: the world's robot
+  /// does not collide with itself physically, and its park pose rests the upper arms 1 cm
+  /// into the torso's box; links passing through each other go far deeper.
+  double self_tolerance = 0.02;
 };
 
 /// One offending contact, for diagnostics ("which link hit what").
@@ -74,6 +78,8 @@ class PlanningScene {
   void attach_object(const std::string& name, int arm);
   /// Detaches an object; it stays present at the pose it had when it was detached.
   void detach_object(const std::string& name);
+  /// True if `name` was registered.
+  bool is_registered(const std::string& name) const { return objects_.count(name) > 0; }
   /// State of a registered object; throws std::invalid_argument if it is not registered.
   ObjectState object_state(const std::string& name) const;
   /// The arm an object is attached to, if any.

@@ -2,13 +2,19 @@
 // the errors for bad input.
 #include <catch2/catch.hpp>
 
+#include <png.h>
 #include <sys/wait.h>
 
 #include <array>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
+#include <vector>
 
 #include "autoexp/build_info.h"
 
@@ -71,6 +77,38 @@ TEST_CASE("world: tablesetter render writes a PNG", "[world][cli]") {
   INFO(r.out);
   REQUIRE(r.code == 0);
   CHECK(std::filesystem::file_size(file) > 1000);
+  // read it back with libpng: the right size and a picture, not one flat colour
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  REQUIRE(png_image_begin_read_from_file(&image, file.string().c_str()) != 0);
+  image.format = PNG_FORMAT_RGB;
+  CHECK(image.width == 160);
+  CHECK(image.height == 120);
+  std::vector<unsigned char> rgb(PNG_IMAGE_SIZE(image));
+  REQUIRE(png_image_finish_read(&image, nullptr, rgb.data(), 0, nullptr) != 0);
+  std::set<std::uint32_t> colours;
+  for (std::size_t i = 0; i + 2 < rgb.size(); i += 3) {
+    colours.insert(rgb[i] << 16 | rgb[i + 1] << 8 | rgb[i + 2]);
+  }
+  CHECK(colours.size() > 200);
+}
+
+TEST_CASE("world: tablesetter render --set-table looks at the meal table", "[world][cli]") {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto by_default = dir / "autoexp_world_set_table_default.png";
+  const auto table_view = dir / "autoexp_world_set_table_view.png";
+  const auto overview = dir / "autoexp_world_set_table_overview.png";
+  const std::string size = " --width 64 --height 48 --no-shadows --set-table";
+  REQUIRE(tablesetter("render --out " + by_default.string() + size).code == 0);
+  REQUIRE(tablesetter("render --out " + table_view.string() + size + " --camera meal_table_view")
+              .code == 0);
+  REQUIRE(tablesetter("render --out " + overview.string() + size + " --camera overview").code == 0);
+  const auto bytes = [](const std::filesystem::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  CHECK(bytes(by_default) == bytes(table_view));
+  CHECK(bytes(by_default) != bytes(overview));
 }
 
 TEST_CASE("world: tablesetter rejects bad input with exit code 2", "[world][cli]") {
