@@ -211,6 +211,12 @@ EpisodeResult run_episode(const EpisodeOptions& options) {
                              world.step();
                              if (options.on_step) options.on_step(world);
                            }};
+  // The world's grasp bookkeeping (attached(), sleeping objects) follows the hands.
+  auto arm_of = [](int a) { return a == 0 ? Arm::kLeft : Arm::kRight; };
+  physics.attach = [&world, arm_of](int a, const std::string& o) {
+    return world.object_index(o) >= 0 && world.attach(arm_of(a), o, true);
+  };
+  physics.detach = [&world, arm_of](int a) { world.detach(arm_of(a)); };
   Embodiment body(physics, robot_config, stream_seed(options.seed, "motion"));
   Perception perception(world, stream_seed(options.seed, "perception"));
   Rng decision_rng(stream_seed(options.seed, "decisions"));

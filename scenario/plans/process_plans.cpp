@@ -266,7 +266,7 @@ const Plan<void(const std::string&, const std::string&)> close_container{
     }};
 
 Pose grasp_frame(const std::string& object_type, const std::string& grasp_name, double object_yaw,
-                 double object_x, double object_y, double bx, double by) {
+                 double object_x, double object_y, double bx, double by, double tilt) {
   const KnowledgeBase& kb = robot().knowledge();
   const Grasp* g = nullptr;
   for (const auto& candidate : kb.grasps(object_type)) {
@@ -310,6 +310,13 @@ Pose grasp_frame(const std::string& object_type, const std::string& grasp_name, 
   Pose out = Pose::Identity();
   out.linear() = r;
   out.translation() = rz * position;
+  if (tilt != 0.0 && std::abs(r.col(0).z()) < 0.3) {
+    // A side grasp tipped down about the closing axis (the forearm stays above a counter's
+    // edge), whichever sign points the approach downwards.
+    const Eigen::Matrix3d plus = r * Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()).matrix();
+    const Eigen::Matrix3d minus = r * Eigen::AngleAxisd(-tilt, Eigen::Vector3d::UnitY()).matrix();
+    out.linear() = plus.col(0).z() <= minus.col(0).z() ? plus : minus;
+  }
   return out;
 }
 

@@ -62,9 +62,10 @@ extern const Plan<void(const std::string&, const std::string&)> close_container;
 
 /// The grasp frame of a knowledge-base grasp for an object whose yaw is `object_yaw`, seen by
 /// a robot at base position (bx, by): the grasp rotated about the object's z axis within its
-/// symmetry so that it faces the robot. Returns T_object_grasp (x = approach).
+/// symmetry so that it faces the robot, a horizontal approach tipped down by `tilt` rad about
+/// the closing axis. Returns T_object_grasp (x = approach).
 planner::Pose grasp_frame(const std::string& object_type, const std::string& grasp,
-                          double object_yaw, double object_x, double object_y, double bx,
-                          double by);
+                          double object_yaw, double object_x, double object_y, double bx, double by,
+                          double tilt = 0.0);
 
 }  // namespace autoexp::scenario::plans

@@ -26,6 +26,7 @@ struct PlanConfig {
   int regrasp_retries = 2;            ///< re-grasps of a lost object during transport
   int placement_attempts = 6;         ///< spots (each approached anew) tried per placement
   double torso_height = 0.25;         ///< torso lift used while working (m)
+  double side_grasp_tilt = 0.5;       ///< side grasps tipped down by this (rad)
   double placement_clearance = 0.02;  ///< free margin around a placed object's footprint
   double placement_lift = 0.002;      ///< put-down height above the surface (m)
 };

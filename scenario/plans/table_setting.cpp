@@ -265,7 +265,11 @@ const Plan<Designator(const Designator&, const Designator&)> pick_up_object{
           container ? (r.world().is_open(container->name) ? "open" : "closed") : "none");
       annotate_relative_pose(at[0], at[1], yaw);
       const Vec3 base = r.world().base_pose();
-      const planner::Pose frame = grasp_frame(type, grasp, yaw, at[0], at[1], base[0], base[1]);
+      // Side grasps come from slightly above (thesis 4.3.3; the embodiment's counter-edge tilt).
+      const double tilt = r.config().side_grasp_tilt;
+      rtp("grasp-tilt", tilt);
+      const planner::Pose frame =
+          grasp_frame(type, grasp, yaw, at[0], at[1], base[0], base[1], tilt);
       on_abandon("release and park " + arm, [] { release_everything(); });
       open_gripper(arm);
       const nlohmann::json frame_data = frame_json(frame);
