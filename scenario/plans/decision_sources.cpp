@@ -6,6 +6,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "scenario/plans/learned_experience.h"
 #include "scenario/plans/plan.h"
 
 namespace autoexp::scenario::plans {
@@ -74,8 +75,8 @@ std::unique_ptr<ExperienceModels> load_experience_models(const std::filesystem::
   if (!std::filesystem::is_directory(dir)) {
     throw std::runtime_error("models directory " + dir.string() + " does not exist");
   }
-  const auto name = std::filesystem::absolute(dir).lexically_normal().filename().string();
-  return std::make_unique<DirectoryModels>(name.empty() ? dir.string() : name);
+  // A model version written by `autoexp learn` (scenario/plans/learned_experience.h).
+  return LearnedExperience::load(dir);
 }
 
 nlohmann::json handle_stand_pose(const Container& c, const Vec3& handle, const std::string& arm,

@@ -81,11 +81,12 @@ inline void write_fetch_archive(const std::filesystem::path& file, int episodes,
 /// `episodes` table-setting episodes, each fetching a cup and a plate. Locations are searched
 /// in the order drawer, cupboard, counter; cups are in the cupboard with probability 0.8
 /// (else the counter), plates in the drawer with 0.7 (else the cupboard). Each grasp stands
-/// at a random distance in [0.3, 1.1) m and direction in (−π, π]; it succeeds when the
-/// distance is within [0.5, 0.8] and |direction − preferred| < 0.8 rad (cupboard: 0,
-/// drawer: π/2, counter: −π/2) — and, for plates, only with a side grasp (arm and grasp
-/// type are drawn at random, annotated as RTPs "arm" and "grasp-type"). A failed grasp is caught by a WithFailureHandling context
-/// and retried from a new pose ("next-base-pose"), at most 3 times.
+/// at a random distance in [0.4, 0.9) m and direction within ±1.2 rad of the place's
+/// preferred one (cupboard: 0, drawer: π/2, counter: −π/2); it succeeds when the distance is
+/// within [0.5, 0.8] and the direction within 0.8 rad of the preferred one — and, for plates, only
+/// with a side grasp (arm and grasp type are drawn at random, annotated as RTPs "arm" and
+/// "grasp-type"). A failed grasp is caught by a WithFailureHandling context and retried from a new
+/// pose ("next-base-pose"), at most 3 times.
 inline void write_tablesetting_archive(const std::filesystem::path& file, int episodes,
                                        std::uint64_t seed) {
   const double kPi = 3.14159265358979323846;
@@ -127,8 +128,10 @@ inline void write_tablesetting_archive(const std::filesystem::path& file, int ep
       auto handling = fetch.child("WithFailureHandling");
       bool grasped = false;
       for (int attempt = 0; attempt < 3 && !grasped; ++attempt) {
-        const double distance = rng.uniform(0.3, 1.1);
-        const double angle = rng.uniform(-kPi, kPi);
+        const double distance = rng.uniform(0.4, 0.9);
+        double angle = preferred(at) + rng.uniform(-1.2, 1.2);
+        if (angle > kPi) angle -= 2 * kPi;
+        if (angle <= -kPi) angle += 2 * kPi;
         fetch.rtp("robot-object-distance", distance)
             .rtp("robot-object-angle", angle)
             .rtp("base-yaw-offset", rng.uniform(-0.2, 0.2));

@@ -1,0 +1,166 @@
+// LearnedExperience: the plans' experience layer over a model version.
+#include "scenario/plans/learned_experience.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "learners/model_version.h"
+
+namespace autoexp::scenario::plans {
+
+namespace {
+
+std::map<std::string, std::string> situation_labels(const Situation& situation) {
+  std::map<std::string, std::string> out;
+  if (!situation.is_object()) return out;
+  for (const auto& [k, v] : situation.items()) {
+    if (v.is_string()) out[k] = v.get<std::string>();
+  }
+  return out;
+}
+
+// Candidates reordered by predicted success (stable), hopeless ones dropped unless all are.
+template <typename T>
+std::vector<T> rank(const std::vector<T>& valid, const std::vector<std::optional<double>>& success,
+                    double min_success) {
+  std::vector<std::size_t> order(valid.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  bool any_known = false;
+  for (const auto& s : success) any_known = any_known || s.has_value();
+  if (!any_known) return {};
+  auto value = [&](std::size_t i) { return success[i].value_or(1.0); };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return value(a) > value(b); });
+  std::vector<T> out;
+  for (std::size_t i : order) {
+    if (value(i) >= min_success) out.push_back(valid[i]);
+  }
+  if (out.empty()) {
+    for (std::size_t i : order) out.push_back(valid[i]);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::unique_ptr<LearnedExperience> LearnedExperience::load(const std::filesystem::path& dir,
+                                                           LearnedExperienceConfig config) {
+  const learners::ModelDirectory models = learners::ModelDirectory::open(dir);
+  auto out = std::unique_ptr<LearnedExperience>(new LearnedExperience());
+  out->config_ = std::move(config);
+  const auto name = std::filesystem::absolute(dir).lexically_normal().filename().string();
+  out->version_ = name.empty() ? models.name() : name;
+  if (models.has("residence_priors.json")) {
+    try {
+      out->priors_ = learners::ResidencePriors::from_json(models.json("residence_priors.json"));
+    } catch (const std::invalid_argument& e) {
+      throw learners::ModelFileError((dir / "residence_priors.json").string(), e.what());
+    }
+  }
+  if (models.has("costmaps/index.json")) {
+    const nlohmann::json index = models.json("costmaps/index.json");
+    for (const auto& entry : index.at("costmaps")) {
+      if (!entry.contains("model")) continue;
+      auto any = models.model(entry.at("model").get<std::string>());
+      if (auto* m = std::get_if<learners::Mmvg>(&any)) {
+        out->costmaps_.emplace(entry.at("key").get<std::string>(), std::move(*m));
+      }
+    }
+  }
+  if (models.has("expectation/models.json")) {
+    out->expectation_.emplace(learners::ExpectationModel::load(models));
+  }
+  return out;
+}
+
+std::vector<ResidenceCandidate> LearnedExperience::residence_locations(
+    const std::string& object_type, const Situation& situation) const {
+  std::vector<ResidenceCandidate> out;
+  if (!priors_) return out;
+  for (const auto& p : priors_->lookup(object_type, situation_labels(situation))) {
+    if (p.found >= config_.min_found) out.push_back({p.location, p.probability, kFromExperience});
+  }
+  return out;
+}
+
+std::vector<BasePoseCandidate> LearnedExperience::base_poses(const std::string& object_type,
+                                                             const std::string& purpose,
+                                                             const Situation& situation, Rng& rng,
+                                                             int count) const {
+  std::vector<BasePoseCandidate> out;
+  if (purpose != "grasp" || count <= 0) return out;
+  // The most specific costmap: at the object's location when the situation names it.
+  const learners::Mmvg* model = nullptr;
+  if (situation.is_object() && situation.contains("location") &&
+      situation["location"].is_string()) {
+    auto it = costmaps_.find(
+        learners::costmap_key(object_type, situation["location"].get<std::string>()));
+    if (it != costmaps_.end()) model = &it->second;
+  }
+  if (!model) {
+    auto it = costmaps_.find(object_type);
+    if (it == costmaps_.end()) return out;
+    model = &it->second;
+  }
+  // Oversample, keep the densest.
+  std::vector<std::pair<double, std::vector<double>>> samples;
+  const int n = count * std::max(1, config_.oversampling);
+  for (int i = 0; i < n; ++i) {
+    std::vector<double> s = model->sample(rng);
+    samples.emplace_back(model->density(s), std::move(s));
+  }
+  std::stable_sort(samples.begin(), samples.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (int i = 0; i < count && i < static_cast<int>(samples.size()); ++i) {
+    const auto& s = samples[static_cast<std::size_t>(i)].second;
+    BasePoseCandidate c;
+    c.distance = s[0];
+    c.angle = s[1];
+    c.yaw_offset = s.size() > 2 ? s[2] : 0.0;
+    c.source = kFromExperience;
+    out.push_back(c);
+  }
+  return out;
+}
+
+std::optional<double> LearnedExperience::predicted_success(
+    const std::string& task_type, const learners::ParameterValues& params) const {
+  if (!expectation_) return std::nullopt;
+  double weighted = 0, weight = 0;
+  for (const learners::GttNode* node : expectation_->tree().nodes_of(task_type)) {
+    const auto p = expectation_->predict(*node, params);
+    if (!p.known) continue;
+    weighted += p.success() * static_cast<double>(node->instances);
+    weight += static_cast<double>(node->instances);
+  }
+  if (weight <= 0) return std::nullopt;
+  return weighted / weight;
+}
+
+std::vector<GraspCandidate> LearnedExperience::rank_grasps(const std::string& object_type,
+                                                           const std::vector<GraspCandidate>& valid,
+                                                           const Situation&) const {
+  std::vector<std::optional<double>> success;
+  for (const auto& g : valid) {
+    success.push_back(
+        predicted_success(config_.grasp_task,
+                          {{"object-type", object_type}, {"arm", g.arm}, {"grasp-type", g.grasp}}));
+  }
+  return rank(valid, success, config_.min_success);
+}
+
+std::vector<PlacementCandidate> LearnedExperience::rank_placements(
+    const std::string& object_type, const std::vector<PlacementCandidate>& valid,
+    const Situation&) const {
+  std::vector<std::optional<double>> success;
+  for (const auto& p : valid) {
+    success.push_back(predicted_success(config_.place_task, {{"object-type", object_type},
+                                                             {"placement-x", p.x},
+                                                             {"placement-y", p.y},
+                                                             {"placement-yaw", p.yaw}}));
+  }
+  return rank(valid, success, config_.min_success);
+}
+
+}  // namespace autoexp::scenario::plans

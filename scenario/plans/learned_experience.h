@@ -1,0 +1,70 @@
+// The experience layer of the plans' decisions (thesis 4.1.2, 6.1.3, 7.2) read from a model
+// version that `autoexp learn` wrote: residence priors order the search, MMVG costmaps of
+// successful grasps give base poses, and the expectation models rank arm/grasp and placement
+// candidates by predicted success (Algorithm 5.6 over the task's subtree). Every part answers
+// "nothing" when its model is missing or knows nothing, so the lower layers decide.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "learners/base_pose_costmaps.h"
+#include "learners/expectation_model.h"
+#include "learners/mmvg.h"
+#include "learners/residence_priors.h"
+#include "scenario/plans/decision_sources.h"
+
+namespace autoexp::scenario::plans {
+
+/// Settings of the learned layer.
+struct LearnedExperienceConfig {
+  /// Residence priors: only locations where the type was found at least this often.
+  std::int64_t min_found = 1;
+  /// Base poses: samples drawn from the costmap per pose returned (the best by density win).
+  int oversampling = 4;
+  /// Ranking: candidates predicted to succeed with less than this are dropped (unless every
+  /// candidate is; then the ranking is kept whole).
+  double min_success = 0.05;
+  /// Task types whose expectation models rank grasps and placements.
+  std::string grasp_task = "PickingUpAnObject";
+  std::string place_task = "PlacingAnObject";
+};
+
+/// ExperienceModels from a model directory.
+class LearnedExperience : public ExperienceModels {
+ public:
+  /// Reads DIR (learners::ModelDirectory; throws learners::ModelFileError naming the file).
+  static std::unique_ptr<LearnedExperience> load(const std::filesystem::path& dir,
+                                                 LearnedExperienceConfig config = {});
+
+  std::string version() const override { return version_; }
+  std::vector<ResidenceCandidate> residence_locations(const std::string& object_type,
+                                                      const Situation& situation) const override;
+  std::vector<BasePoseCandidate> base_poses(const std::string& object_type,
+                                            const std::string& purpose, const Situation& situation,
+                                            Rng& rng, int count) const override;
+  std::vector<GraspCandidate> rank_grasps(const std::string& object_type,
+                                          const std::vector<GraspCandidate>& valid,
+                                          const Situation& situation) const override;
+  std::vector<PlacementCandidate> rank_placements(const std::string& object_type,
+                                                  const std::vector<PlacementCandidate>& valid,
+                                                  const Situation& situation) const override;
+
+  /// The predicted success of `task_type` with these parameters over every node of that
+  /// type (weighted by instances); nullopt when the model does not know the task.
+  std::optional<double> predicted_success(const std::string& task_type,
+                                          const learners::ParameterValues& params) const;
+
+ private:
+  LearnedExperienceConfig config_;
+  std::string version_;
+  std::optional<learners::ResidencePriors> priors_;
+  std::map<std::string, learners::Mmvg> costmaps_;  // by costmap key ("TYPE", "TYPE@LOC")
+  std::optional<learners::ExpectationModel> expectation_;
+};
+
+}  // namespace autoexp::scenario::plans
