@@ -17,13 +17,20 @@ extern const char* const kPddlPrimitives;
 
 namespace {
 
-// "FetchingAnObject" → "fetching-an-object", "REPLACEABLE-FUNCTION-PICK" → "replaceable-...".
+// "FetchingAnObject" → "fetching-an-object", "ClosingAContainer" → "closing-a-container",
+// "REPLACEABLE-FUNCTION-PICK" → "replaceable-function-pick".
 std::string action_name(const std::string& task) {
   std::string out;
   for (std::size_t i = 0; i < task.size(); ++i) {
     const unsigned char c = static_cast<unsigned char>(task[i]);
-    if (std::isupper(c) && i > 0 && std::islower(static_cast<unsigned char>(task[i - 1]))) {
-      out += '-';
+    // A word starts at an upper-case letter after a lower-case one ("FetchAnd") or before
+    // one ("AContainer").
+    if (std::isupper(c) && i > 0) {
+      const bool after_lower = std::islower(static_cast<unsigned char>(task[i - 1]));
+      const bool before_lower = i + 1 < task.size() &&
+                                std::isupper(static_cast<unsigned char>(task[i - 1])) &&
+                                std::islower(static_cast<unsigned char>(task[i + 1]));
+      if (after_lower || before_lower) out += '-';
     }
     out += std::isalnum(c) ? static_cast<char>(std::tolower(c)) : '-';
   }

@@ -48,6 +48,8 @@ TEST_CASE("the built-in primitives load; bad libraries are named") {
   const PddlPrimitives p = PddlPrimitives::builtin();
   CHECK(p.actions.count("Navigate") == 1);
   CHECK(p.actions.count("PuttingDownAnObject") == 1);
+  CHECK(p.actions.at("ClosingAContainer").name == "closing-a-container");
+  CHECK(p.actions.at("PuttingDownAnObject").name == "putting-down-an-object");
   CHECK_THROWS_WITH(PddlPrimitives::from_json({{"format", "x"}}), Catch::Contains("format"));
   const auto bad = nlohmann::json::parse(R"json({
     "format": "autoexp-pddl-primitives", "types": {},
