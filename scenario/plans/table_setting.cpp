@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "recorder/value.h"
 #include "scenario/plans/failure_handling.h"
 #include "scenario/plans/process_plans.h"
 #include "scenario/plans/robot.h"
@@ -53,6 +54,10 @@ void annotate_relative_pose(double ox, double oy, double object_yaw) {
   rtp("base-x-in-object", c * dx + s * dy);
   rtp("base-y-in-object", -s * dx + c * dy);
   rtp("base-yaw-in-object", wrap(base[2] - object_yaw));
+  // The same as one pose of base_footprint in the frame "object" (what the report reads).
+  const double rel_yaw = wrap(base[2] - object_yaw);
+  rtp("base_pose_relative", recorder::Pose{"object", c * dx + s * dy, -s * dx + c * dy, 0.0, 0.0,
+                                           0.0, std::sin(rel_yaw / 2), std::cos(rel_yaw / 2)});
   rtp("torso-height", robot().world().joint_position("torso_lift_joint"));
 }
 
