@@ -201,11 +201,24 @@ const Plan<Designator(const Designator&, const Designator&)> inspect_location{
       CleanupHandle close_again;
       if (closed) {
         // Drawers all the way (their inside comes out from under the counter top), doors as far
-        // as the inside is accessible with a margin (knowledge base).
+        // as the inside is accessible (knowledge base). A door that stops a little short of it
+        // is good enough to look in: the hand lets go and the search goes on.
         const Container& c = r.knowledge().container(location.container);
-        open_container(
-            location.container, arm,
-            c.kind == Container::Kind::kPrismatic ? 1.0 : std::min(1.0, c.open_degree + 0.1));
+        const std::string container_name = location.container;
+        with_failure_handling(
+            [&] {
+              open_container(container_name, arm,
+                             c.kind == Container::Kind::kPrismatic ? 1.0 : c.open_degree);
+            },
+            on<ManipulationFailure>("partly-open", [&](const PlanFailure&) {
+              if (r.world().opening_degree(container_name) < c.open_degree - 0.1) {
+                return Recovery::kEscalate;
+              }
+              const int a = r.body().arm(arm);
+              if (r.body().held_object(a).empty()) r.body().release(a);
+              r.opened(container_name);
+              return Recovery::kGiveUp;
+            }));
         const std::string container = location.container;
         close_again =
             on_abandon("close " + container, [container, arm] { close_container(container, arm); });
