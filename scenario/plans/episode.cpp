@@ -38,6 +38,22 @@ struct Setup {
   SceneSpec scene;
 };
 
+/// The robot base (frame "base_footprint") and every object in the map frame, for the
+/// recorder's throttled tf log (it keeps a sample only when the frame moved, plus keep-alives),
+/// so the memory holds the robot's travel path and where objects went.
+void record_frames(const World& world, recorder::Recorder& recorder) {
+  const Vec3 base = world.base_pose();
+  recorder.record_transform("base_footprint",
+                            recorder::Pose{"map", base[0], base[1], 0, 0, 0, std::sin(base[2] / 2),
+                                           std::cos(base[2] / 2)});
+  for (const auto& o : world.objects()) {
+    const Pose p = world.object_pose(o.name);
+    recorder.record_transform(
+        o.name, recorder::Pose{"map", p.position[0], p.position[1], p.position[2], p.quaternion[1],
+                               p.quaternion[2], p.quaternion[3], p.quaternion[0]});
+  }
+}
+
 /// Problem, tasks and kitchen of the seed and variance.
 Setup make_setup(const KnowledgeBase& kb, const nlohmann::json& variance, std::uint64_t seed) {
   Setup s;
@@ -207,8 +223,12 @@ EpisodeResult run_episode(const EpisodeOptions& options) {
     for (int a = 0; a < r.arm_count(); ++a) r.set_arm_positions(world.data(), a, r.arm(a).park);
     mj_forward(world.model(), world.data());
   }
-  planner::Physics physics{world.model(), world.data(), [&world, &options] {
+  // Frames are logged every 10th physics step (50 Hz) once the recorder exists.
+  recorder::Recorder* frame_log = nullptr;
+  long steps = 0;
+  planner::Physics physics{world.model(), world.data(), [&world, &options, &frame_log, &steps] {
                              world.step();
+                             if (frame_log && ++steps % 10 == 0) record_frames(world, *frame_log);
                              if (options.on_step) options.on_step(world);
                            }};
   // The world's grasp bookkeeping (attached(), sleeping objects) follows the hands.
@@ -244,6 +264,8 @@ EpisodeResult run_episode(const EpisodeOptions& options) {
       {"models", experience->version()},         {"problem", to_json(setup.problem).dump()},
       {"scene", scene_json(setup.scene).dump()}, {"worker", "tablesetter"}};
   recorder::Recorder recorder(std::move(ro));
+  frame_log = &recorder;
+  record_frames(world, recorder);
 
   EpisodeResult result;
   result.problem = to_json(setup.problem);
@@ -294,6 +316,7 @@ EpisodeResult run_episode(const EpisodeOptions& options) {
     recorder.set_outcome(result.outcome);
     runtime.taxonomy().save(options.out / "failure_taxonomy.json");
   }
+  frame_log = nullptr;
   if (options.export_files) recorder.export_files(options.out);
   recorder.finish();
   result.simulated_time = world.time();
