@@ -189,7 +189,11 @@ void AskArchive::load_memory_facts(std::vector<EpisodeInfo>& episodes) const {
     top.bind(1, *e.em_episode_id);
     if (top.step()) {
       const auto n = top.column_int(0);
-      e.success = e.status == "completed" && n > 0 && top.column_int(1) == n;
+      // The worker's own verdict wins when it gave one (the tablesetter's set-table ends
+      // normally even when tasks were given up; its outcome is the ground-truth check).
+      const bool tasks_ok =
+          e.task_outcome.empty() ? top.column_int(1) == n : e.task_outcome == "success";
+      e.success = e.status == "completed" && n > 0 && tasks_ok;
     }
     failures.reset();
     failures.bind(1, *e.em_episode_id);

@@ -87,7 +87,8 @@ struct EpisodeInfo {
   // From the memory:
   std::int64_t task_count = 0;
   std::optional<double> duration_sim;  ///< simulated s from first context start to end
-  /// True when the run completed and every top-level context of the memory succeeded.
+  /// True when the run completed and the worker's outcome is "success" (without an
+  /// outcome: every top-level context of the memory succeeded).
   bool success = false;
   std::map<std::string, std::int64_t> failures;  ///< failures thrown, by class
 };

@@ -128,9 +128,10 @@ Section header(const Context& c) {
                                               wall / 3600, finished / (wall / 3600))
                                 : "-"));
   h += "</table>";
-  h += "<p class=\"note\">An episode counts as successful when its run completed and every "
-       "top-level "
-       "task of its memory succeeded.</p>";
+  h += "<p class=\"note\">An episode counts as successful when its run completed and the "
+       "worker's outcome is <code>success</code> (the tablesetter: every required object rests "
+       "upright in its seat region); without an outcome, when every top-level task of its "
+       "memory succeeded.</p>";
   s.html = h;
   return s;
 }

@@ -4,6 +4,8 @@
 
 #include <sqlite3.h>
 
+#include <unistd.h>
+
 #include <set>
 
 #include "experimenter/ask.h"
@@ -173,4 +175,36 @@ TEST_CASE("k-means picks separated clusters and is deterministic", "[ask]") {
   CHECK(c.k == 2);
   CHECK(c.labels[0] != c.labels[1]);
   CHECK(cluster_points(points, 5).labels == c.labels);
+}
+
+TEST_CASE("an episode whose worker reported a failed outcome is not successful", "[ask]") {
+  // The tablesetter ends set-table normally even when it gave tasks up; its verdict by ground
+  // truth is the memory's outcome, which the supervisor stores as episodes.task_outcome.
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("autoexp-ask-outcome-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto copy = dir / "archive.db";
+  {
+    const AskArchive original(morning_archive());
+    REQUIRE(sqlite3_exec(original.db(), ("VACUUM INTO '" + copy.string() + "'").c_str(), nullptr,
+                         nullptr, nullptr) == SQLITE_OK);
+  }
+  std::int64_t target = 0;
+  {
+    const AskArchive a(copy);
+    target = first_episode(a, true).id;
+  }
+  sqlite3* raw = nullptr;
+  REQUIRE(sqlite3_open(copy.c_str(), &raw) == SQLITE_OK);
+  const std::string sql = "UPDATE episodes SET task_outcome = 'failed: NotInRegion' WHERE id = " +
+                          std::to_string(target);
+  CHECK(sqlite3_exec(raw, sql.c_str(), nullptr, nullptr, nullptr) == SQLITE_OK);
+  sqlite3_close(raw);
+  const AskArchive a(copy);
+  for (const auto& e : a.episodes(a.campaign(std::nullopt).id)) {
+    if (e.id == target) CHECK_FALSE(e.success);
+    if (e.task_outcome == "success") CHECK(e.success);
+  }
+  std::filesystem::remove_all(dir);
 }
