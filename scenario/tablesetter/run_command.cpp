@@ -10,6 +10,7 @@
 
 #include "scenario/knowledge/knowledge.h"
 #include "scenario/plans/episode.h"
+#include "scenario/world/frame_writer.h"
 
 namespace autoexp::scenario::tablesetter {
 
@@ -29,7 +30,7 @@ std::string env(const char* name) {
 
 void add_run_command(CLI::App& app) {
   struct Args {
-    std::string variance, day, meal, out, models, knowledge, seed;
+    std::string variance, day, meal, out, models, knowledge, seed, frames;
     std::vector<std::string> attendants;
     bool exports = false;
   };
@@ -50,6 +51,9 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--out", args->out, "episode directory (default AUTOEXP_EPISODE_DIR, else .)");
   cmd->add_option("--knowledge", args->knowledge, "knowledge directory");
   cmd->add_flag("--export", args->exports, "also write episode.owl/.dot/tf.json/designators");
+  cmd->add_option("--frames", args->frames,
+                  "write a PNG of the top camera per simulated second into DIR (default "
+                  "AUTOEXP_FRAMES_DIR, set by autoexp replay --frames); changes nothing recorded");
   cmd->callback([args] {
     plans::EpisodeOptions options;
     // Seed.
@@ -88,6 +92,12 @@ void add_run_command(CLI::App& app) {
     options.progress = [](const std::string& line) {
       std::cout << "tablesetter: " << line << std::endl;
     };
+    const std::string frames_dir = !args->frames.empty() ? args->frames : env("AUTOEXP_FRAMES_DIR");
+    std::unique_ptr<FrameWriter> frames;
+    if (!frames_dir.empty()) {
+      frames = std::make_unique<FrameWriter>(frames_dir);
+      options.on_step = [&frames](World& world) { frames->on_step(world); };
+    }
     plans::EpisodeResult result;
     try {
       result = plans::run_episode(options);

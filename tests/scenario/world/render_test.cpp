@@ -9,6 +9,11 @@
 #include <cstring>
 #include <set>
 
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "scenario/world/frame_writer.h"
 #include "scenario/world/scene_sampler.h"
 #include "scenario/world/world.h"
 
@@ -122,4 +127,35 @@ TEST_CASE("world: free and fixed cameras give non-blank pictures of the scene", 
   CHECK(brightness_spread(far) > 15);
   CHECK(colour_count(far) > 200);
   CHECK(far.rgb != near.rgb);
+}
+
+TEST_CASE("world: frames of a running simulation every period of simulated time",
+          "[world][render]") {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("autoexp-frames-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  World watched(kb(), default_scene_spec());
+  World unwatched(kb(), default_scene_spec());
+  {
+    FrameWriter frames(dir, 0.1, "top", 160, 120);
+    for (int i = 0; i < 250; ++i) {  // 0.5 s of simulated time at 2 ms steps
+      watched.step();
+      frames.on_step(watched);
+      unwatched.step();
+    }
+    CHECK(frames.frames() == 5);
+  }
+  CHECK(std::filesystem::exists(dir / "frame-00001.png"));
+  CHECK(std::filesystem::exists(dir / "frame-00005.png"));
+  CHECK_FALSE(std::filesystem::exists(dir / "frame-00006.png"));
+  // watching changes nothing in the simulation
+  const auto* a = watched.data();
+  const auto* b = unwatched.data();
+  CHECK(std::memcmp(a->qpos, b->qpos, sizeof(mjtNum) * watched.model()->nq) == 0);
+  // an unknown camera is reported and the episode goes on without frames
+  FrameWriter bad(dir / "bad", 0.1, "no_such_camera", 160, 120);
+  bad.on_step(watched);
+  bad.on_step(watched);
+  CHECK(bad.frames() == 0);
+  std::filesystem::remove_all(dir);
 }
