@@ -104,7 +104,8 @@ TEST_CASE("planner: generic goals and several goal states match many end states"
   CHECK(two.solutions[0].cost == Approx(2.4));
 }
 
-TEST_CASE("planner: impossible goals exhaust the space; the budget is an expansion count", "[astar]") {
+TEST_CASE("planner: impossible goals exhaust the space; the budget is an expansion count",
+          "[astar]") {
   const Rack tight(1, 2, 1, {"a", "b"});
   State s;
   s.objects = {Placement{Placement::kRack, {0, 0}}, Placement{Placement::kRack, {0, 1}}};

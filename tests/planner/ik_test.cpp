@@ -76,7 +76,8 @@ TEST_CASE("planner: IK is deterministic for a seed", "[ik]") {
   CHECK(a.attempts == b.attempts);
 }
 
-TEST_CASE("planner: the grasp chain places the wrist so that the TCP meets the handle", "[ik][pose]") {
+TEST_CASE("planner: the grasp chain places the wrist so that the TCP meets the handle",
+          "[ik][pose]") {
   // Thesis figure 6.3: object with a handle on its side; the TCP should stop 5 cm before it.
   const Pose world_object = make_pose_rpy(Eigen::Vector3d(1.0, 2.0, 0.8), 0.0, 0.0, 0.7);
   const Pose object_handle = make_pose_rpy(Eigen::Vector3d(0.06, 0.0, 0.03), 0.0, 0.0, M_PI);

@@ -10,7 +10,8 @@
 
 using namespace autoexp::planner;
 
-TEST_CASE("planner: the parked robot in the open is free; inside furniture it collides", "[scene]") {
+TEST_CASE("planner: the parked robot in the open is free; inside furniture it collides",
+          "[scene]") {
   testing::Kitchen k;
   CHECK_FALSE(k.scene.in_collision());
   k.scene.set_base(BasePose{0.0, -2.5, 0.0});

@@ -5,7 +5,8 @@
 
 using namespace autoexp::planner;
 
-TEST_CASE("planner: trajectories start and end at rest on the waypoints within limits", "[trajectory]") {
+TEST_CASE("planner: trajectories start and end at rest on the waypoints within limits",
+          "[trajectory]") {
   std::vector<Eigen::VectorXd> path;
   path.push_back(Eigen::Vector2d(0.0, 0.0));
   path.push_back(Eigen::Vector2d(1.0, 0.2));  // sharp corner: stop here
@@ -39,7 +40,8 @@ TEST_CASE("planner: trajectories start and end at rest on the waypoints within l
   CHECK(t.duration() > 2.0);
 }
 
-TEST_CASE("planner: dense gently curving paths are one run, single points are empty", "[trajectory]") {
+TEST_CASE("planner: dense gently curving paths are one run, single points are empty",
+          "[trajectory]") {
   std::vector<Eigen::VectorXd> arc;
   for (int i = 0; i <= 50; ++i) {
     const double a = 0.5 * i / 50.0;
