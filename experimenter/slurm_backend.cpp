@@ -73,7 +73,11 @@ class SlurmRun {
     for (bool first = true;; first = false) {
       if (!first && fs::exists(cancel_marker(ctx_))) {  // cancelled while we run
         cancelled_by_us_ = true;
-        collect();
+        // scancel'ed tasks pass through CANCELLING/COMPLETING for a moment: wait (bounded)
+        // until Slurm reports them ended, so that none is left "running" in the archive.
+        const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+        while (collect() > 0 && std::chrono::steady_clock::now() < give_up)
+          std::this_thread::sleep_for(std::chrono::milliseconds(200));
         ctx_.summary.stop_reason = "cancelled with autoexp cancel";
         return;
       }
