@@ -78,7 +78,8 @@ TEST_CASE("knowledge: tableware per dish is thesis Table 1.1b", "[knowledge]") {
         std::vector<std::string>{"bowl", "spoon", "muesli_box", "milk_box", "cup"});
 }
 
-TEST_CASE("knowledge: Mary's Wednesday breakfast gives the places of thesis Table 7.1", "[knowledge]") {
+TEST_CASE("knowledge: Mary's Wednesday breakfast gives the places of thesis Table 7.1",
+          "[knowledge]") {
   const auto objects = kb().objects_for("mary", "wednesday", "breakfast");
   REQUIRE(objects == std::vector<std::string>{"plate", "butter_knife", "cup"});
   CHECK(kb().seat_places("plate") == std::vector<std::string>{"center"});
