@@ -21,10 +21,10 @@ containers:
     kind: revolute
     joint: cupboard_door_joint
     body: cupboard_door
-    axis: [0, 0, -1]
-    anchor: [-2.395, 1.88, 0.11]
+    axis: [0, 0, 1]
+    anchor: [-1.805, 1.88, 0.11]
     range: [0, 2.0]
-    handle: {site: cupboard_door_handle_site, position: [-1.867, 1.843, 0.65], approach: [0, 1, 0], closing: [1, 0, 0]}
+    handle: {site: cupboard_door_handle_site, position: [-2.225, 1.843, 0.65], approach: [0, 1, 0], closing: [1, 0, 0]}
     open-degree: 0.6
   drawer_sink_top:
     label: Drawer
@@ -69,7 +69,7 @@ containers:
     anchor: [-0.3, 1.89, 0.11]
     range: [0, 1.5708]
     handle: {site: dishwasher_door_handle_site, position: [-0.3, 1.85, 0.773], approach: [0, 1, 0], closing: [0, 0, 1]}
-    open-degree: 0.6
+    open-degree: 0.5  # the drop-down door at 45°: the rack is seen and reached over it
   fridge:
     label: Fridge
     furniture: fridge

@@ -78,13 +78,14 @@
       <site name="cupboard_bottom_shelf" class="region" pos="-2.1 2.185 0.12" size="0.26 0.235 0.002"/>
       <site name="cupboard_top_shelf" class="region" pos="-2.1 2.19 0.47" size="0.26 0.23 0.002"/>
       <site name="sink_counter_left_surface" class="region" pos="-2.1 2.195 0.86" size="0.26 0.255 0.002"/>
-      <body name="cupboard_door" pos="-2.395 1.88 0.11" childclass="articulated">
-        <joint name="cupboard_door_joint" type="hinge" axis="0 0 -1" range="0 2.0" damping="2" frictionloss="0.5" armature="0.2"/>
-        <geom name="cupboard_door_panel" type="box" pos="0.295 0.01 0.35" size="0.295 0.01 0.35" rgba="0.88 0.87 0.82 1"/>
-        <geom name="cupboard_door_handle" type="box" pos="0.528 -0.037 0.54" size="0.008 0.008 0.09" rgba="0.25 0.25 0.27 1"/>
-        <geom name="cupboard_door_handle_post_lo" type="box" pos="0.528 -0.015 0.471" size="0.006 0.015 0.006" class="articulated_decor" rgba="0.25 0.25 0.27 1"/>
-        <geom name="cupboard_door_handle_post_hi" type="box" pos="0.528 -0.015 0.609" size="0.006 0.015 0.006" class="articulated_decor" rgba="0.25 0.25 0.27 1"/>
-        <site name="cupboard_door_handle_site" class="marker" pos="0.528 -0.037 0.54"/>
+      <!-- hinged on the drawer side: the door swings open into the free floor, not towards the fridge -->
+      <body name="cupboard_door" pos="-1.805 1.88 0.11" childclass="articulated">
+        <joint name="cupboard_door_joint" type="hinge" axis="0 0 1" range="0 2.0" damping="2" frictionloss="0.5" armature="0.2"/>
+        <geom name="cupboard_door_panel" type="box" pos="-0.295 0.01 0.35" size="0.295 0.01 0.35" rgba="0.88 0.87 0.82 1"/>
+        <geom name="cupboard_door_handle" type="box" pos="-0.42 -0.037 0.54" size="0.008 0.008 0.09" rgba="0.25 0.25 0.27 1"/>
+        <geom name="cupboard_door_handle_post_lo" type="box" pos="-0.42 -0.015 0.471" size="0.006 0.015 0.006" class="articulated_decor" rgba="0.25 0.25 0.27 1"/>
+        <geom name="cupboard_door_handle_post_hi" type="box" pos="-0.42 -0.015 0.609" size="0.006 0.015 0.006" class="articulated_decor" rgba="0.25 0.25 0.27 1"/>
+        <site name="cupboard_door_handle_site" class="marker" pos="-0.42 -0.037 0.54"/>
       </body>
     </body>
     <body name="drawer_column" childclass="furniture">

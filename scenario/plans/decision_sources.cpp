@@ -85,12 +85,32 @@ nlohmann::json handle_stand_pose(const Container& c, const Vec3& handle, const s
   const double ax = n > 1e-9 ? c.handle_approach[0] / n : 1.0;
   const double ay = n > 1e-9 ? c.handle_approach[1] / n : 0.0;
   const double yaw = std::atan2(ay, ax);
+  if (c.kind == Container::Kind::kRevolute) {
+    // 85 % of the way from the handle towards the hinge, across the approach direction (a
+    // door hinged at its bottom has no such offset).
+    const double hx = c.anchor[0] - handle[0], hy = c.anchor[1] - handle[1];
+    const double across = 0.85 * (-ay * hx + ax * hy);
+    return {{"x", handle[0] - distance * ax - across * ay},
+            {"y", handle[1] - distance * ay + across * ax},
+            {"yaw", yaw}};
+  }
   // The robot's left is (-ay, ax); the handle sits on the arm's side of the base centre.
-  const double side =
-      c.kind == Container::Kind::kPrismatic ? (arm == "left" ? shoulder : -shoulder) : 0.0;
+  const double side = arm == "left" ? shoulder : -shoulder;
   return {{"x", handle[0] - distance * ax + side * ay},
           {"y", handle[1] - distance * ay - side * ax},
           {"yaw", yaw}};
+}
+
+std::string handle_side_arm(const Container& c) {
+  if (c.kind != Container::Kind::kRevolute) return {};
+  const double n = std::hypot(c.handle_approach[0], c.handle_approach[1]);
+  if (n < 1e-9) return {};
+  const double ax = c.handle_approach[0] / n, ay = c.handle_approach[1] / n;
+  // Component of hinge → handle along the robot's left (-ay, ax).
+  const double left =
+      -ay * (c.handle_position[0] - c.anchor[0]) + ax * (c.handle_position[1] - c.anchor[1]);
+  if (std::abs(left) < 0.05) return {};
+  return left > 0 ? "left" : "right";
 }
 
 DecisionSources::DecisionSources(const KnowledgeBase& kb, const ExperienceModels& experience,
@@ -168,7 +188,9 @@ Lazy<BasePoseCandidate> DecisionSources::base_poses(const Designator& target, do
   const std::string type = target.text("type");
   for (const auto& e :
        experience_->base_poses(type, purpose, situation, *rng_, config_.base_samples)) {
-    fixed.push_back(at_relative(x, y, e.distance, e.angle, e.yaw_offset, kFromExperience));
+    const BasePoseCandidate c =
+        at_relative(x, y, e.distance, e.angle, e.yaw_offset, kFromExperience);
+    if (!base_check_ || base_check_(c)) fixed.push_back(c);
   }
   from_pose(target.properties().value("knowledge-base-pose", nlohmann::json()), kFromKnowledge);
   // The heuristic: a Gaussian around the point, rejected outside the reach ring.
@@ -180,8 +202,9 @@ Lazy<BasePoseCandidate> DecisionSources::base_poses(const Designator& target, do
   Rng* rng = rng_;
   auto tries = std::make_shared<int>(0);
   const auto free_space = free_space_;
-  Lazy<BasePoseCandidate> heuristic([this, rng, x, y, sigma, lo, hi, centre, tries,
-                                     free_space]() -> std::optional<BasePoseCandidate> {
+  const auto base_check = base_check_;
+  Lazy<BasePoseCandidate> heuristic([this, rng, x, y, sigma, lo, hi, centre, tries, free_space,
+                                     base_check]() -> std::optional<BasePoseCandidate> {
     // A ring-shaped Gaussian for looking (mean distance `centre`), a plain one otherwise.
     while (*tries < 1000) {
       ++*tries;
@@ -198,7 +221,9 @@ Lazy<BasePoseCandidate> DecisionSources::base_poses(const Designator& target, do
       const double d = std::hypot(dx, dy);
       if (d < lo || d > hi) continue;
       if (free_space && !free_space(x + dx, y + dy)) continue;
-      return at_relative(x, y, d, std::atan2(dy, dx), 0.0, kFromHeuristic);
+      BasePoseCandidate c = at_relative(x, y, d, std::atan2(dy, dx), 0.0, kFromHeuristic);
+      if (base_check && !base_check(c)) continue;
+      return c;
     }
     return std::nullopt;
   });

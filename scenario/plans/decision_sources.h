@@ -114,13 +114,18 @@ struct HeuristicConfig {
 };
 
 /// Where to stand to operate a container's handle with `arm` (the semantic map's knowledge
-/// layer): `distance` behind the handle at `handle` (world; closed or current position)
-/// against the gripper's approach, facing along it; for drawers the handle is in front of that
-/// arm's shoulder (`shoulder` to the side), for doors straight ahead (the embodiment evades
-/// the swinging door). Returns {"x", "y", "yaw"} (m, rad).
+/// layer): behind the handle at `handle` (world; closed or current position) against the
+/// gripper's approach, facing along it, `distance` back. Drawers: the handle in front of that
+/// arm's shoulder (`shoulder` to the side). Doors: in front of the hinge side, so that the
+/// swinging door passes by the robot instead of into it (the embodiment's base follows the
+/// handle from there). Returns {"x", "y", "yaw"} (m, rad).
 nlohmann::json handle_stand_pose(const Container& container, const Vec3& handle,
                                  const std::string& arm, double distance = 0.70,
                                  double shoulder = 0.19);
+
+/// The arm on the handle's side of a door as seen from its stand pose ("left" or "right");
+/// "" for drawers (either arm).
+std::string handle_side_arm(const Container& container);
 
 /// The decision interface of the plans.
 class DecisionSources {
@@ -136,6 +141,13 @@ class DecisionSources {
   /// Without one every pose of the Gaussian is a candidate.
   void set_free_space(std::function<bool(double, double)> free_space) {
     free_space_ = std::move(free_space);
+  }
+  /// The robot's own check of a sampled base pose against what it currently knows of the
+  /// scene (floor obstacles it has seen, doors left open): experience and heuristic samples
+  /// that fail it are skipped. Poses given by the task, the context or the knowledge base are
+  /// always tried (and may fail at navigation).
+  void set_base_check(std::function<bool(const BasePoseCandidate&)> check) {
+    base_check_ = std::move(check);
   }
 
   /// Places to search an object (4.3.5 possible-residence-locations): the designator's "at"
@@ -179,6 +191,7 @@ class DecisionSources {
   Rng* rng_;
   HeuristicConfig config_;
   std::function<bool(double, double)> free_space_;
+  std::function<bool(const BasePoseCandidate&)> base_check_;
 };
 
 }  // namespace autoexp::scenario::plans

@@ -246,6 +246,9 @@ EpisodeResult run_episode(const EpisodeOptions& options) {
   const internal::StaticMap static_map(world.model(), world.data());
   decisions.set_free_space(
       [&static_map](double x, double y) { return static_map.free(x, y, 0.45); });
+  decisions.set_base_check([&body](const BasePoseCandidate& c) {
+    return body.base_pose_free({c.x, c.y, c.yaw});
+  });
   Situation situation = {{"attendants", setup.problem.attendants},
                          {"day", setup.problem.day},
                          {"meal", setup.problem.meal},

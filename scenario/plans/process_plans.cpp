@@ -164,32 +164,7 @@ const Plan<void(const Designator&)> move_arm{
         return;
       }
       if (motion == "retract") {
-        // Out of contact by a short unchecked straight motion (the hand may touch what it
-        // worked on, the upper arm the torso): back along the TCP's approach axis, else
-        // forward, up, or outwards to the arm's side; then park. The first that parks wins.
-        const Pose tcp = planner::site_pose(body.data(), body.robot().arm(a).tcp_site);
-        const double side = body.robot().config().arms.at(static_cast<std::size_t>(a)).side;
-        const double yaw = body.robot().base_pose(body.data()).yaw;
-        std::vector<Pose> moves;
-        for (const double along : {-0.12, 0.10}) {
-          moves.push_back(tcp * planner::make_pose(Eigen::Vector3d(along, 0, 0),
-                                                   Eigen::Quaterniond::Identity()));
-        }
-        for (const Eigen::Vector3d& offset :
-             {Eigen::Vector3d(0, 0, 0.10),
-              Eigen::Vector3d(-std::sin(yaw) * side * 0.10, std::cos(yaw) * side * 0.10, 0)}) {
-          Pose p = tcp;
-          p.translation() += offset;
-          moves.push_back(p);
-        }
-        Outcome last;
-        for (const Pose& target : moves) {
-          last = body.move_linear(a, target, "retract", false);
-          if (!last.ok()) continue;
-          last = body.park(a);
-          if (last.ok()) return;
-        }
-        throw_on_failure(last);
+        throw_on_failure(body.retract(a));  // out of contact, then parked
         return;
       }
       throw std::invalid_argument("move_arm: unknown motion '" + motion + "'");

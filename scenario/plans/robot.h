@@ -29,6 +29,7 @@ struct PlanConfig {
   double side_grasp_tilt = 0.5;       ///< side grasps tipped down by this (rad)
   double placement_clearance = 0.02;  ///< free margin around a placed object's footprint
   double placement_lift = 0.002;      ///< put-down height above the surface (m)
+  double door_margin = 0.04;          ///< doors are opened this far beyond their open degree
 };
 
 /// Everything the plans of one episode act on. The references must outlive it.

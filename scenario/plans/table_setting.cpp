@@ -70,6 +70,21 @@ std::string free_arm() {
   return {};
 }
 
+/// The free arm to open or close `c` with: the one on a door handle's side when it is valid
+/// and free, else free_arm().
+std::string opening_arm(const Container& c) {
+  Robot& r = robot();
+  const std::string preferred = handle_side_arm(c);
+  if (!preferred.empty()) {
+    const auto valid = DecisionSources::valid_arms(r.arms());
+    if (std::find(valid.begin(), valid.end(), preferred) != valid.end() &&
+        r.body().held_object(r.body().arm(preferred)).empty()) {
+      return preferred;
+    }
+  }
+  return free_arm();
+}
+
 /// The arm holding `object`, or "".
 std::string holding_arm(const std::string& object) {
   Robot& r = robot();
@@ -185,7 +200,8 @@ const Plan<Designator(const Designator&, const Designator&)> inspect_location{
       // Approach the place: a pose from which the region can be seen (and reached); for a
       // closed container the semantic map's stand pose at its handle comes first.
       const bool closed = location.is_container() && !r.world().is_open(location.container);
-      const std::string arm = closed ? free_arm() : std::string();
+      const std::string arm =
+          closed ? opening_arm(r.knowledge().container(location.container)) : std::string();
       if (closed && arm.empty()) {
         throw ArticulationFailed("no free arm to open " + location.container, {{"location", name}});
       }
@@ -200,18 +216,30 @@ const Plan<Designator(const Designator&, const Designator&)> inspect_location{
       // Open its container if needed; closed again if the object is not found here.
       CleanupHandle close_again;
       if (closed) {
-        // Drawers all the way (their inside comes out from under the counter top), doors as far
-        // as the inside is accessible (knowledge base). A door that stops a little short of it
-        // is good enough to look in: the hand lets go and the search goes on.
+        // Drawers all the way (their inside comes out from under the counter top), doors a
+        // little beyond the degree from which the inside is accessible (knowledge base). A door
+        // that stops short of that but at it is good enough to look in: the search goes on.
         const Container& c = r.knowledge().container(location.container);
         const std::string container_name = location.container;
+        // A door moved part of the way is grasped again from where the robot now stands.
+        RetryCounter regrasp_door(1);
+        double degree_before = r.world().opening_degree(container_name);
         with_failure_handling(
             [&] {
               open_container(container_name, arm,
-                             c.kind == Container::Kind::kPrismatic ? 1.0 : c.open_degree);
+                             c.kind == Container::Kind::kPrismatic
+                                 ? 1.0
+                                 : std::min(1.0, c.open_degree + r.config().door_margin));
             },
             on<ManipulationFailure>("partly-open", [&](const PlanFailure&) {
-              if (r.world().opening_degree(container_name) < c.open_degree - 0.1) {
+              const double degree = r.world().opening_degree(container_name);
+              if (!r.world().is_open(container_name)) {
+                if (degree > degree_before + 0.05 && regrasp_door.do_retry() == Recovery::kRetry) {
+                  degree_before = degree;
+                  return Recovery::kRetry;
+                }
+                // Left ajar: the set-table's clean-up closes it again.
+                if (degree > 0.02) r.opened(container_name);
                 return Recovery::kEscalate;
               }
               const int a = r.body().arm(arm);
@@ -620,7 +648,7 @@ const Plan<void()> close_open_containers{
         with_failure_handling(
             [&] {
               const Container& c = r.knowledge().container(container);
-              const std::string arm = free_arm();
+              const std::string arm = opening_arm(c);
               if (arm.empty()) throw ArticulationFailed("no free arm", {{"location", container}});
               // A drawer's handle has moved out with it; a door is closed from where it was
               // opened.

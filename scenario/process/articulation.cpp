@@ -205,6 +205,38 @@ Outcome articulate(Embodiment& body, int arm, const ContainerJoint& c, double de
     }
     return false;
   };
+  // Whole-body execution of planned waypoints: base and arm together, the container dragged
+  // along by the weld; then the hand lets go, backs off and parks.
+  auto execute = [&](const std::vector<Eigen::VectorXd>& path) -> Outcome {
+    Outcome o = body.begin("articulation-trajectory", arm, c.container);
+    std::vector<planner::JointRef> joints{robot.base_x(), robot.base_y(), robot.base_yaw()};
+    const planner::ArmModel& a = robot.arm(arm);
+    joints.insert(joints.end(), a.joints.begin(), a.joints.end());
+    const planner::BaseConfig& bc = robot.config().base;
+    Eigen::VectorXd vmax(3 + n_arm);
+    Eigen::VectorXd amax(3 + n_arm);
+    vmax << 0.5 * bc.max_speed, 0.5 * bc.max_speed, 0.5 * bc.max_yaw_rate, 0.5 * a.max_velocity;
+    amax << bc.max_acceleration, bc.max_acceleration, bc.max_yaw_acceleration, a.max_acceleration;
+    const auto trajectory = planner::Trajectory::from_path(path, vmax, amax, M_PI);
+    planner::TrackingOptions tracking = body.config().arm_tracking;
+    tracking.settle_time = 3.0;
+    const planner::ExecutionResult run = body.controller().follow(joints, trajectory, tracking);
+    body.release(arm);
+    const Outcome retreat = body.unhand(arm, c.body);
+    Outcome parked = retreat.ok() ? body.park(arm) : retreat;
+    // The hand may still touch the container after backing off (a door tilted towards it).
+    if (!parked.ok()) parked = body.retract(arm);
+    if (run.status != MotionStatus::kSuccess) {
+      o.failure = Failure::kControlFailed;
+      o.motion = run.status;
+      o.detail = "opening trajectory: " + run.detail;
+    } else if (!parked.ok()) {
+      o.failure = parked.failure;
+      o.motion = parked.motion;
+      o.detail = parked.primitive + " after articulating: " + parked.detail;
+    }
+    return o;
+  };
   const auto offsets = base_offsets(options.base_candidates);
   const Pose back_off = planner::make_pose(Eigen::Vector3d(-body.config().unhand_distance, 0, 0),
                                            Eigen::Quaterniond::Identity());
@@ -257,47 +289,43 @@ Outcome articulate(Embodiment& body, int arm, const ContainerJoint& c, double de
       break;
     }
     if (!found) {
-      // Let go of the handle before reporting.
-      body.release(arm);
-      body.unhand(arm, c.body);
-      return fail(
-          Failure::kManipulationPoseUnreachable, MotionStatus::kNoIkSolution,
-          fmt::format("degree {:.2f} of the {}: {}", opening_degree(c, qk), c.container, why));
+      const double planned =
+          std::abs(opening_degree(c, qk - (q1 - q0) / samples) - opening_degree(c, q0));
+      if (planned < options.min_partial_degree) {
+        // Let go of the handle before reporting.
+        body.release(arm);
+        body.unhand(arm, c.body);
+        return fail(
+            Failure::kManipulationPoseUnreachable, MotionStatus::kNoIkSolution,
+            fmt::format("degree {:.2f} of the {}: {}", opening_degree(c, qk), c.container, why));
+      }
+      // Move the door as far as planned: a later grasp from another stand can go on from there.
+      const Outcome moved = execute(waypoints);
+      if (!moved.ok()) return fail(moved.failure, moved.motion, moved.detail);
+      body.controller().wait(0.3);
+      return fail(Failure::kManipulationPoseUnreachable, MotionStatus::kNoIkSolution,
+                  fmt::format("degree {:.2f} of the {}: {}; stopped at degree {:.2f}",
+                              opening_degree(c, qk), c.container, why,
+                              opening_degree(c, d->qpos[joint_qpos])));
     }
     previous_handle = handle;
     waypoints.push_back(waypoint());
   }
 
-  // Whole-body execution: base and arm together, the container dragged along by the weld.
-  std::vector<planner::JointRef> joints{robot.base_x(), robot.base_y(), robot.base_yaw()};
-  const planner::ArmModel& a = robot.arm(arm);
-  joints.insert(joints.end(), a.joints.begin(), a.joints.end());
-  const planner::BaseConfig& bc = robot.config().base;
-  Eigen::VectorXd vmax(3 + n_arm);
-  Eigen::VectorXd amax(3 + n_arm);
-  vmax << 0.5 * bc.max_speed, 0.5 * bc.max_speed, 0.5 * bc.max_yaw_rate, 0.5 * a.max_velocity;
-  amax << bc.max_acceleration, bc.max_acceleration, bc.max_yaw_acceleration, a.max_acceleration;
-  const auto trajectory = planner::Trajectory::from_path(waypoints, vmax, amax, M_PI);
-  planner::TrackingOptions tracking = body.config().arm_tracking;
-  tracking.settle_time = 3.0;
-  const planner::ExecutionResult run = body.controller().follow(joints, trajectory, tracking);
-  const Outcome released = body.release(arm);
-  const Outcome retreat = body.unhand(arm, c.body);
-  const Outcome parked = retreat.ok() ? body.park(arm) : retreat;
-  if (run.status != MotionStatus::kSuccess)
-    return fail(Failure::kControlFailed, run.status, "opening trajectory: " + run.detail);
+  const Outcome executed = execute(waypoints);
   body.controller().wait(0.3);
   const double reached = opening_degree(c, d->qpos[joint_qpos]);
-  if (std::abs(reached - degree) > options.degree_tolerance)
+  const bool arrived = std::abs(reached - degree) <= options.degree_tolerance;
+  // An arm that did not settle exactly at the end does not matter once the container is
+  // where it should be and the hand is back out of the way.
+  if (!executed.ok() && !(arrived && executed.detail.rfind("opening trajectory:", 0) == 0))
+    return fail(executed.failure, executed.motion, executed.detail);
+  if (!arrived)
     return fail(Failure::kManipulationFailed, MotionStatus::kSuccess,
                 fmt::format("the {} stopped at degree {:.2f} instead of {:.2f}", c.container,
                             reached, degree));
-  if (!parked.ok())
-    return fail(parked.failure, parked.motion,
-                parked.primitive + " after articulating: " + parked.detail);
   whole.detail = fmt::format("degree {:.2f} (base moved {:.2f} m)", reached,
                              std::hypot(base.x - base_start.x, base.y - base_start.y));
-  (void)released;
   return body.finish(whole);
 }
 

@@ -60,12 +60,17 @@ struct ArticulationOptions {
   double max_base_shift = 3.0;  ///< m the base may move away from its start while articulating
   int base_candidates = 24;     ///< base offsets tried per sample when the arm alone fails
   double standoff = 0.7;        ///< m from the base centre to the handle when re-approaching
+  /// When the trajectory cannot be followed to the end but at least this much of it can, the
+  /// container is moved that far before the failure is reported (a re-grasp can go on).
+  double min_partial_degree = 0.05;
 };
 
 /// Opens (or closes, degree 0) a container with arm `arm` to `degree` in [0, 1]:
 /// pre-grasp → grasp the handle → enclose → sampled opening trajectory (IK-checked, base
 /// following/evading) → release → unhand → park. Outcome failure classes:
-/// manipulation-pose-unreachable when some sample has no IK solution even with base motion,
+/// manipulation-pose-unreachable when some sample has no IK solution even with base motion
+/// (the container then stays where it was, or is moved as far as the trajectory could be
+/// followed when that is at least min_partial_degree),
 /// manipulation-failed when the handle is not enclosed or the degree is not reached,
 /// control-failed when the execution does not follow.
 Outcome articulate(Embodiment& body, int arm, const ContainerJoint& container, double degree,

@@ -40,6 +40,15 @@ std::uint64_t Embodiment::next_seed() {
   return stream_seed(seed_, fmt::format("motion{}", queries_++));
 }
 
+bool Embodiment::base_pose_free(const planner::BasePose& goal) {
+  sync();
+  planner::PlanningScene::StateScope keep(scene_);
+  for (int a = 0; a < robot().arm_count(); ++a) {
+    if (held_object(a).empty()) scene_.set_arm(a, robot().arm(a).park);
+  }
+  return !base_planner_->blocked(goal, config_.base_planning.padding);
+}
+
 Outcome Embodiment::begin(const std::string& primitive, int arm, const std::string& object) const {
   Outcome o;
   o.primitive = primitive;

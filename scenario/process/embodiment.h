@@ -92,6 +92,10 @@ class Embodiment {
                       const std::vector<std::string>& ignore = {}, const std::string& object = "");
   /// Park pose of the arm (thesis "park").
   Outcome park(int arm);
+  /// Out of contact, then parked: a short unchecked straight TCP motion (the hand may touch
+  /// what it worked on, the upper arm the torso) back along the approach axis, else forward,
+  /// up or outwards to the arm's side; the first after which the arm parks wins.
+  Outcome retract(int arm);
   /// Carry pose: ahead of the base at shoulder height on the arm's side; a held object keeps
   /// its current (upright) orientation, an empty hand points ahead.
   Outcome carry(int arm);
@@ -144,6 +148,9 @@ class Embodiment {
   planner::Pose true_pose(const std::string& body);
   /// The arm planner (IK, free and linear motions) on the planning scene.
   planner::ArmPlanner& arm_planner() { return arm_planner_; }
+  /// True when the robot could stand at `goal` as navigate would arrive there (empty arms
+  /// parked, held objects carried) without touching anything its planning scene knows of.
+  bool base_pose_free(const planner::BasePose& goal);
   /// A fresh seed for the next motion query (deterministic sequence per embodiment).
   std::uint64_t next_seed();
   /// Starts / ends (and logs) the outcome of a primitive built outside this class.

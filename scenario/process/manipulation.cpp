@@ -163,6 +163,33 @@ Outcome Embodiment::release(int arm) {
   return finish(o);
 }
 
+Outcome Embodiment::retract(int arm) {
+  sync();
+  const Pose tcp = planner::site_pose(data(), robot().arm(arm).tcp_site);
+  const double side = robot().config().arms.at(static_cast<std::size_t>(arm)).side;
+  const double yaw = robot().base_pose(data()).yaw;
+  std::vector<Pose> moves;
+  for (const double along : {-0.12, 0.10}) {
+    moves.push_back(
+        tcp * planner::make_pose(Eigen::Vector3d(along, 0, 0), Eigen::Quaterniond::Identity()));
+  }
+  for (const Eigen::Vector3d& offset :
+       {Eigen::Vector3d(0, 0, 0.10),
+        Eigen::Vector3d(-std::sin(yaw) * side * 0.10, std::cos(yaw) * side * 0.10, 0)}) {
+    Pose p = tcp;
+    p.translation() += offset;
+    moves.push_back(p);
+  }
+  Outcome last;
+  for (const Pose& target : moves) {
+    last = move_linear(arm, target, "retract", false);
+    if (!last.ok()) continue;
+    last = park(arm);
+    if (last.ok()) return last;
+  }
+  return last;
+}
+
 Outcome Embodiment::unhand(int arm, const std::string& object) {
   Outcome o = begin("unhand", arm, object);
   sync();

@@ -118,3 +118,51 @@ TEST_CASE("process: the fridge door opens while the robot evades it, and closes"
   REQUIRE(closed.ok());
   CHECK(degree_of(k, door) == Approx(0.0).margin(0.05));
 }
+
+TEST_CASE(
+    "process: the cupboard door opens from in front of its hinge, closes, and the robot "
+    "drives off",
+    "[articulation][door]") {
+  testing::Kitchen k(5);
+  const KnowledgeBase kb = KnowledgeBase::load(KnowledgeBase::default_dir());
+  const Container& kc = kb.container("cupboard");
+  const ContainerJoint door = container_joint(kc);
+  Embodiment& body = *k.body;
+  // 0.7 m back from the handle and 85 % of the way across towards the hinge (the plans'
+  // stand pose for doors), facing the cupboard; the handle is on the robot's left.
+  const double x = kc.handle_position[0] + 0.85 * (kc.anchor[0] - kc.handle_position[0]);
+  REQUIRE(body.navigate({x, kc.handle_position[1] - 0.7, M_PI / 2}).ok());
+  REQUIRE(body.move_torso(0.25).ok());
+  const Outcome opened = open_container(body, body.arm("left"), door, 0.64);
+  INFO(to_json(opened).dump());
+  REQUIRE(opened.ok());
+  CHECK(degree_of(k, door) >= kc.open_degree);
+  const Outcome closed = close_container(body, body.arm("left"), door);
+  INFO(to_json(closed).dump());
+  REQUIRE(closed.ok());
+  CHECK(degree_of(k, door) == Approx(0.0).margin(0.05));
+  // Nothing of the arm is left touching the fridge next to it: the robot can drive away.
+  const Outcome away = body.navigate({-1.5, 0.9, 0.0});
+  INFO(to_json(away).dump());
+  CHECK(away.ok());
+}
+
+TEST_CASE("process: a door the arm cannot follow to the end is moved as far as it can",
+          "[articulation][door]") {
+  testing::Kitchen k(5);
+  const KnowledgeBase kb = KnowledgeBase::load(KnowledgeBase::default_dir());
+  const Container& kc = kb.container("dishwasher");
+  const ContainerJoint door = container_joint(kc);
+  Embodiment& body = *k.body;
+  REQUIRE(body.navigate({kc.handle_position[0], kc.handle_position[1] - 0.55, M_PI / 2}).ok());
+  REQUIRE(body.move_torso(0.2).ok());
+  // The drop-down door's handle sinks out of reach before 0.6: the failure is reported, the
+  // door stays where the arm could take it, and the hand is free again.
+  const Outcome opened = open_container(body, body.arm("right"), door, 0.6);
+  INFO(to_json(opened).dump());
+  REQUIRE_FALSE(opened.ok());
+  CHECK(opened.failure == Failure::kManipulationPoseUnreachable);
+  CHECK_THAT(opened.detail, Catch::Contains("stopped at degree"));
+  CHECK(degree_of(k, door) > 0.4);
+  CHECK(body.held_object(body.arm("right")).empty());
+}
