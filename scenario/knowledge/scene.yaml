@@ -31,9 +31,11 @@ floor-obstacles:
     - [-1.8, -2.3, 1.0, -1.45]
   # no obstacle within this distance of the robot's start pose or a furniture front
   keep-clear-radius: 0.9
-# chairs at the meal table: pulled out from the table (m), shifted sideways (m), turned (rad)
+# chairs at the meal table: pulled out from the table (m), shifted sideways (m), turned (rad).
+# Pulled out by more than ~0.75 m the robot fits between chair and table; else it has to reach
+# its seat from the table's end or over the chair (where to stand is a real question).
 chairs:
-  pull-out: [0.0, 0.35]
+  pull-out: [0.3, 1.0]
   lateral: [-0.08, 0.08]
   yaw: [-0.25, 0.25]
 # the robot starts here (x, y, yaw) with its arms in the park pose

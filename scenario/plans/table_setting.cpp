@@ -253,9 +253,29 @@ const Plan<Designator(const Designator&, const Designator&)> inspect_location{
       }
       look_towards({region.position[0], region.position[1], region.position[2] + 0.05}, name);
       RetryCounter look_again(r.config().search_retries);
+      const bool behind_door =
+          location.is_container() &&
+          r.knowledge().container(location.container).kind == Container::Kind::kRevolute;
       const std::vector<Designator> matches = with_failure_handling(
           [&] { return perceive_objects(object.with("location", name)); },
-          on<ObjectNotFound>("look-again", [&](const auto&) { return look_again.do_retry(); }));
+          on<ObjectNotFound>("look-again", [&](const auto&) {
+            if (look_again.do_retry() == Recovery::kEscalate) return Recovery::kEscalate;
+            // Behind a door the shelves are hidden by the counter top (or the door) from where
+            // opening it ended: look again from a pose for looking at the place.
+            if (behind_door) {
+              with_failure_handling(
+                  [&] {
+                    approach(r.decisions().base_poses(where, region.position[0], region.position[1],
+                                                      "look", r.situation()),
+                             name);
+                  },
+                  on<PlanFailure>("look-from-here",
+                                  [](const PlanFailure&) { return Recovery::kGiveUp; }));
+              look_towards({region.position[0], region.position[1], region.position[2] + 0.05},
+                           name);
+            }
+            return Recovery::kRetry;
+          }));
       Designator found = first_allowed(matches, object);
       close_again.dismiss();  // found: the container stays open for the fetch
       return found;
