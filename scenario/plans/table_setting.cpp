@@ -210,8 +210,10 @@ const Plan<Designator(const Designator&, const Designator&)> inspect_location{
         const Container& c = r.knowledge().container(location.container);
         target = where.with("knowledge-base-pose", handle_stand_pose(c, c.handle_position, arm));
       }
+      // A closed container is approached to be opened; an open one (or a surface) only to be
+      // looked into — from farther back, clear of a door standing open in front of it.
       approach(r.decisions().base_poses(target, region.position[0], region.position[1],
-                                        location.is_container() ? "grasp" : "look", r.situation()),
+                                        closed ? "grasp" : "look", r.situation()),
                name);
       // Open its container if needed; closed again if the object is not found here.
       CleanupHandle close_again;
