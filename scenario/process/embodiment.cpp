@@ -160,6 +160,36 @@ Pose Embodiment::carry_pose(int arm) {
 
 Outcome Embodiment::carry(int arm) { return reach(arm, carry_pose(arm), "carry"); }
 
+bool Embodiment::escape_contact() {
+  sync();
+  const planner::BasePose start = robot().base_pose(data());
+  const double c = std::cos(start.yaw), s = std::sin(start.yaw);
+  for (const double step : {0.08, 0.16}) {
+    for (const auto& [fx, fy] : std::vector<std::pair<double, double>>{{-1, 0},
+                                                                       {0, 1},
+                                                                       {0, -1},
+                                                                       {1, 0},
+                                                                       {-0.7, 0.7},
+                                                                       {-0.7, -0.7},
+                                                                       {0.7, 0.7},
+                                                                       {0.7, -0.7}}) {
+      const planner::BasePose to{start.x + step * (c * fx - s * fy),
+                                 start.y + step * (s * fx + c * fy), start.yaw};
+      if (base_planner_->blocked(to, 0.0)) continue;
+      const planner::BaseConfig& b = robot().config().base;
+      const auto trajectory = planner::Trajectory::from_path(
+          {Eigen::Vector3d(start.x, start.y, start.yaw), Eigen::Vector3d(to.x, to.y, to.yaw)},
+          Eigen::Vector3d(0.5 * b.max_speed, 0.5 * b.max_speed, b.max_yaw_rate),
+          Eigen::Vector3d(b.max_acceleration, b.max_acceleration, b.max_yaw_acceleration));
+      controller_.follow_base(trajectory, config_.base_tracking, transport_monitor());
+      sync();
+      const planner::BasePose now = robot().base_pose(data());
+      if (!base_planner_->blocked(now, 0.0)) return true;
+    }
+  }
+  return false;
+}
+
 Outcome Embodiment::navigate(const planner::BasePose& goal) {
   Outcome o = begin("navigate", -1, "");
   o.pose = planner::make_pose_rpy(Eigen::Vector3d(goal.x, goal.y, 0.0), 0.0, 0.0, goal.yaw);
@@ -179,8 +209,16 @@ Outcome Embodiment::navigate(const planner::BasePose& goal) {
   sync();
   planner::BasePlannerOptions options = config_.base_planning;
   options.seed = next_seed();
-  const planner::BasePose start = robot().base_pose(data());
-  const planner::BasePlanResult plan = base_planner_->plan(start, goal, options);
+  planner::BasePose start = robot().base_pose(data());
+  planner::BasePlanResult plan = base_planner_->plan(start, goal, options);
+  // A base left touching furniture (a drawer or door dragged it there) first backs out of
+  // contact by a short unchecked straight move, then plans again.
+  if (plan.status == MotionStatus::kPlanningFailed &&
+      plan.detail.rfind("start in collision", 0) == 0 && escape_contact()) {
+    sync();
+    start = robot().base_pose(data());
+    plan = base_planner_->plan(start, goal, options);
+  }
   o.motion = plan.status;
   if (plan.status != MotionStatus::kSuccess) {
     o.failure = Failure::kLocationNotReached;

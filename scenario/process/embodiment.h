@@ -151,6 +151,9 @@ class Embodiment {
   /// True when the robot could stand at `goal` as navigate would arrive there (empty arms
   /// parked, held objects carried) without touching anything its planning scene knows of.
   bool base_pose_free(const planner::BasePose& goal);
+  /// Moves the base a few centimetres straight out of contact with whatever it touches (no
+  /// collision checks on the way); true when it stands free afterwards.
+  bool escape_contact();
   /// A fresh seed for the next motion query (deterministic sequence per embodiment).
   std::uint64_t next_seed();
   /// Starts / ends (and logs) the outcome of a primitive built outside this class.

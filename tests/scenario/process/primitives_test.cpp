@@ -170,3 +170,21 @@ TEST_CASE("process: knowledge-base grasps become grasp frames facing away from t
   const Pose above = choose_grasp_frame(*top, cup, cup.translation());
   CHECK(above.isApprox(grasp_frames(*top).front(), 1e-12));
 }
+
+TEST_CASE("process: a base left touching furniture backs out of contact and drives on",
+          "[navigate]") {
+  testing::Kitchen k;
+  Embodiment& body = *k.body;
+  const autoexp::planner::RobotModel robot(k.model.get(), k.config);
+  // Pressed 1 cm into the kitchen island's north side (it spans y -1.2 .. -0.4).
+  const autoexp::planner::BasePose stuck{-0.7, -0.4 + 0.324, 0.0};
+  robot.set_base_pose(k.data.get(), stuck);
+  for (const auto* j : {&robot.base_x(), &robot.base_y(), &robot.base_yaw()}) {
+    if (j->actuator >= 0) k.data->ctrl[j->actuator] = k.data->qpos[j->qpos];
+  }
+  mj_forward(k.model.get(), k.data.get());
+  body.sync();
+  const Outcome o = body.navigate({0.5, 0.6, 0.0});
+  INFO(to_json(o).dump());
+  CHECK(o.ok());
+}
