@@ -32,10 +32,12 @@ floor-obstacles:
   # no obstacle within this distance of the robot's start pose or a furniture front
   keep-clear-radius: 0.9
 # chairs at the meal table: pulled out from the table (m), shifted sideways (m), turned (rad).
-# Pulled out by more than ~0.75 m the robot fits between chair and table; else it has to reach
-# its seat from the table's end or over the chair (where to stand is a real question).
+# The table stands against the south wall with its seats 0.22 m from its north edge, so the
+# robot reaches them only from between chair and table: pulled out by less than ~0.75 m the
+# chairs leave no base pose within reach (where to stand stays a question: a chair, its back
+# and the table legs are in the way of many).
 chairs:
-  pull-out: [0.3, 1.0]
+  pull-out: [0.75, 1.25]
   lateral: [-0.08, 0.08]
   yaw: [-0.25, 0.25]
 # the robot starts here (x, y, yaw) with its arms in the park pose

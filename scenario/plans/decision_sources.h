@@ -105,7 +105,7 @@ std::unique_ptr<ExperienceModels> load_experience_models(const std::filesystem::
 struct HeuristicConfig {
   double base_sigma = 0.45;    ///< std. dev. of the Gaussian around the object
   double reach_min = 0.40;     ///< base poses nearer than this to the object are rejected
-  double reach_max = 0.95;     ///< ... and farther than this
+  double reach_max = 0.80;     ///< ... and farther than this (the arm's reach at counter height)
   double look_distance = 1.0;  ///< preferred distance when only looking at a place
   double look_sigma = 0.35;
   double look_min = 0.55, look_max = 1.5;

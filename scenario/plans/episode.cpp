@@ -242,10 +242,11 @@ EpisodeResult run_episode(const EpisodeOptions& options) {
   Rng decision_rng(stream_seed(options.seed, "decisions"));
   DecisionSources decisions(kb, *experience, decision_rng);
   // The location costmaps avoid the semantic map's furniture and closed containers (a disc
-  // between the base's inscribed and circumscribed radius).
+  // of the base's inscribed radius); the base check below then tests the real footprint,
+  // arms and held objects against what the robot knows of the scene.
   const internal::StaticMap static_map(world.model(), world.data());
   decisions.set_free_space(
-      [&static_map](double x, double y) { return static_map.free(x, y, 0.45); });
+      [&static_map](double x, double y) { return static_map.free(x, y, 0.34); });
   decisions.set_base_check([&body](const BasePoseCandidate& c) {
     return body.base_pose_free({c.x, c.y, c.yaw});
   });

@@ -30,6 +30,9 @@ struct PlanConfig {
   double placement_clearance = 0.02;  ///< free margin around a placed object's footprint
   double placement_lift = 0.002;      ///< put-down height above the surface (m)
   double door_margin = 0.04;          ///< doors are opened this far beyond their open degree
+  /// Turns (rad about the vertical) of a held object tried in turn when putting it down fails
+  /// for an unreachable orientation.
+  std::vector<double> placement_turns{0.0, 0.4, -0.4, 0.8, -0.8};
 };
 
 /// Everything the plans of one episode act on. The references must outlive it.

@@ -631,14 +631,28 @@ const Plan<void(const Designator&, const Designator&)> place_object{
                        destination.text("seat", f.table_location));
             }
             annotate_relative_pose(w[0], w[1], f.yaw);
-            const double object_yaw = yaw_of(in_hand);
-            rtp("placement-yaw", wrap(object_yaw - f.yaw));
-            put_down_object(arm, Designator::location({{"name", f.table_location},
-                                                       {"object-pose",
-                                                        {{"x", w[0]},
-                                                         {"y", w[1]},
-                                                         {"z", w[2] + r.config().placement_lift},
-                                                         {"yaw", object_yaw}}}}));
+            // The object keeps its yaw in the hand; when the arm cannot reach that orientation
+            // it is turned a little about its vertical axis (the spot stays the same).
+            const std::vector<double> turns = r.config().placement_turns;
+            std::size_t turn = 0;
+            with_failure_handling(
+                [&] {
+                  const double object_yaw = wrap(yaw_of(in_hand) + turns.at(turn));
+                  rtp("placement-yaw", wrap(object_yaw - f.yaw));
+                  put_down_object(arm,
+                                  Designator::location({{"name", f.table_location},
+                                                        {"object-pose",
+                                                         {{"x", w[0]},
+                                                          {"y", w[1]},
+                                                          {"z", w[2] + r.config().placement_lift},
+                                                          {"yaw", object_yaw}}}}));
+                },
+                on<ManipulationPoseUnreachable>("turn-object", [&](const PlanFailure&) {
+                  if (holding_arm(name).empty() || ++turn >= turns.size()) {
+                    return Recovery::kEscalate;
+                  }
+                  return Recovery::kRetry;
+                }));
           },
           on<ManipulationFailure>("next-placement",
                                   [&](const PlanFailure&) {

@@ -43,10 +43,22 @@ std::uint64_t Embodiment::next_seed() {
 bool Embodiment::base_pose_free(const planner::BasePose& goal) {
   sync();
   planner::PlanningScene::StateScope keep(scene_);
+  std::vector<std::string> held;
   for (int a = 0; a < robot().arm_count(); ++a) {
-    if (held_object(a).empty()) scene_.set_arm(a, robot().arm(a).park);
+    if (held_object(a).empty()) {
+      scene_.set_arm(a, robot().arm(a).park);
+    } else {
+      held.push_back(held_object(a));
+    }
   }
-  return !base_planner_->blocked(goal, config_.base_planning.padding);
+  const double padding = config_.base_planning.padding;
+  if (base_planner_->blocked(goal, padding)) return false;
+  if (held.empty()) return true;
+  // Once what it holds is put down there, the arm parks: that must fit as well (a base under
+  // a table top carries the object over it, but cannot park the arm afterwards).
+  auto without_held = scene_.without_objects(held);
+  for (int a = 0; a < robot().arm_count(); ++a) scene_.set_arm(a, robot().arm(a).park);
+  return !base_planner_->blocked(goal, padding);
 }
 
 Outcome Embodiment::begin(const std::string& primitive, int arm, const std::string& object) const {

@@ -149,7 +149,8 @@ class Embodiment {
   /// The arm planner (IK, free and linear motions) on the planning scene.
   planner::ArmPlanner& arm_planner() { return arm_planner_; }
   /// True when the robot could stand at `goal` as navigate would arrive there (empty arms
-  /// parked, held objects carried) without touching anything its planning scene knows of.
+  /// parked, held objects carried), and with every arm parked once they are put down, without
+  /// touching anything its planning scene knows of.
   bool base_pose_free(const planner::BasePose& goal);
   /// Moves the base a few centimetres straight out of contact with whatever it touches (no
   /// collision checks on the way); true when it stands free afterwards.

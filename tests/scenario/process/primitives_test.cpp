@@ -188,3 +188,14 @@ TEST_CASE("process: a base left touching furniture backs out of contact and driv
   INFO(to_json(o).dump());
   CHECK(o.ok());
 }
+
+TEST_CASE("process: base_pose_free tells a free stand from one inside the island", "[navigate]") {
+  testing::Kitchen k;
+  Embodiment& body = *k.body;
+  CHECK(body.base_pose_free({0.5, 0.6, 0.0}));
+  CHECK_FALSE(body.base_pose_free({-0.7, -0.6, 0.0}));  // the island spans y -1.2 .. -0.4
+  // Asking changes nothing: the robot still stands where it stood.
+  const auto here = body.robot().base_pose(body.data());
+  CHECK(here.x == Approx(0.0).margin(0.01));
+  CHECK(here.y == Approx(0.0).margin(0.01));
+}
