@@ -29,7 +29,10 @@ struct ProcessConfig {
   planner::TrackingOptions arm_tracking;
   planner::TrackingOptions base_tracking;
   planner::PlanningSceneConfig scene;
-  double pregrasp_distance = 0.10;     ///< TCP stand-off before the linear approach
+  double pregrasp_distance = 0.10;  ///< TCP stand-off before the linear approach
+  /// Safety distance of the straight approach into a grasp (the fingers may pass this close to
+  /// the object's neighbours, e.g. cutlery side by side in a drawer); elsewhere the scene's.
+  double approach_padding = 0.003;
   int approach_attempts = 6;           ///< pre-grasp IK solutions tried for a free approach
   double lift_height = 0.06;           ///< linear lift after enclosing
   double putdown_clearance = 0.06;     ///< pre-putdown height above the put-down pose

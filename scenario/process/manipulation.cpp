@@ -38,7 +38,9 @@ Outcome Embodiment::reach_for_approach(int arm, const Pose& pre, const Pose& at,
     planner::ArmPlanResult approach;
     {
       auto scope = scene_.without_objects(ignore);
+      const double saved = scene_.set_padding(config_.approach_padding);
       approach = arm_planner_.plan_linear(arm, solution.q, at, config_.linear, config_.ik);
+      scene_.set_padding(saved);
     }
     if (approach.status != MotionStatus::kSuccess) {
       last = "approach from the pre-pose: " + approach.detail;
@@ -66,7 +68,10 @@ Outcome Embodiment::pregrasp(int arm, const std::string& object, const Pose& obj
 }
 
 Outcome Embodiment::grasp(int arm, const std::string& object, const Pose& object_to_grasp) {
-  return move_linear(arm, grasp_tcp(object, object_to_grasp), "grasp", true, {object}, object);
+  const double saved = scene_.set_padding(config_.approach_padding);
+  Outcome o = move_linear(arm, grasp_tcp(object, object_to_grasp), "grasp", true, {object}, object);
+  scene_.set_padding(saved);
+  return o;
 }
 
 Outcome Embodiment::enclose(int arm, const std::string& object) {
