@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <string_view>
 
 #include "planner/internal/seeded_sampler.h"
 #include "planner/internal/shortcut.h"
@@ -94,6 +95,7 @@ ArmPlanResult ArmPlanner::plan_to_joints(int arm, const Eigen::VectorXd& start,
     }
     scene_.set_arm(arm, q);
     result.detail = fmt::format("{} state in collision: {}", which, describe_collision(scene_));
+    result.start_in_collision = std::string_view(which) == "start";
     return false;
   };
   if (!check_endpoint(start, "start") || !check_endpoint(goal, "goal")) {

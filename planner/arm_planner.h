@@ -49,7 +49,8 @@ struct JointPath {
 struct ArmPlanResult {
   MotionStatus status = MotionStatus::kPlanningFailed;
   JointPath path;
-  std::string detail;  ///< human-readable reason on failure
+  std::string detail;               ///< human-readable reason on failure
+  bool start_in_collision = false;  ///< failed because the start state collides
   bool straight_line = false;
   unsigned iterations = 0;  ///< RRTConnect iterations used
   std::size_t checks = 0;   ///< validity checks spent

@@ -166,7 +166,10 @@ struct PerceptionConfig {
   int rays_per_box = 9;
   double min_visible_fraction = 0.2;
   double false_negative_rate = 0.05;
-  double position_noise = 0.005;
+  double position_noise = 0.005;  ///< horizontal
+  /// Vertical: an object resting on a support is fitted onto the support's plane, which an
+  /// RGB-D camera measures far better than the object's horizontal position.
+  double height_noise = 0.001;
   double yaw_noise = 0.03;
   double dimension_noise = 0.03;
 };

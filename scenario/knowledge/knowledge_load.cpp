@@ -598,10 +598,11 @@ struct KnowledgeLoader {
     YamlReader r(file("perception.yaml"), &problems);
     YAML::Node root = open("perception.yaml", r);
     if (!root) return;
-    r.check_keys(root,
-                 {"camera", "range", "aspect", "rays-per-box", "min-visible-fraction",
-                  "false-negative-rate", "position-noise", "yaw-noise", "dimension-noise"},
-                 "perception.yaml");
+    r.check_keys(
+        root,
+        {"camera", "range", "aspect", "rays-per-box", "min-visible-fraction", "false-negative-rate",
+         "position-noise", "height-noise", "yaw-noise", "dimension-noise"},
+        "perception.yaml");
     PerceptionConfig& p = kb.perception_;
     p.camera = r.string(r.require(root, "camera", "perception.yaml"), "camera");
     p.range = r.interval(r.require(root, "range", "perception.yaml"), "range");
@@ -617,6 +618,8 @@ struct KnowledgeLoader {
                                         0, 1, "false-negative-rate");
     p.position_noise =
         r.number_in(r.require(root, "position-noise", "perception.yaml"), 0, 1, "position-noise");
+    p.height_noise =
+        r.number_in(r.require(root, "height-noise", "perception.yaml"), 0, 1, "height-noise");
     p.yaw_noise = r.number_in(r.require(root, "yaw-noise", "perception.yaml"), 0, 3.2, "yaw-noise");
     p.dimension_noise =
         r.number_in(r.require(root, "dimension-noise", "perception.yaml"), 0, 1, "dimension-noise");

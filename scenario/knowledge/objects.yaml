@@ -103,7 +103,7 @@ types:
       - {type: ellipsoid, pos: [0.05, 0, 0.006], size: [0.03, 0.017, 0.005], rgba: [0.72, 0.73, 0.75, 1]}
       - {type: capsule, fromto: [-0.078, 0, 0.006, 0.02, 0, 0.006], size: [0.0055], rgba: [0.72, 0.73, 0.75, 1]}
     grasps:
-      - {name: top, position: [-0.04, 0, 0.012], approach: [0, 0, -1], closing: [0, 1, 0], width: 0.034, symmetry: 2, pregrasp: 0.08}
+      - {name: top, position: [-0.04, 0, 0.015], approach: [0, 0, -1], closing: [0, 1, 0], width: 0.034, symmetry: 2, pregrasp: 0.08}
   fork:
     label: Fork
     category: cutlery
@@ -117,7 +117,7 @@ types:
       - {type: box, pos: [0.06, 0, 0.003], size: [0.03, 0.013, 0.0025], rgba: [0.72, 0.73, 0.75, 1]}
       - {type: capsule, fromto: [-0.088, 0, 0.005, 0.03, 0, 0.005], size: [0.005], rgba: [0.72, 0.73, 0.75, 1]}
     grasps:
-      - {name: top, position: [-0.045, 0, 0.01], approach: [0, 0, -1], closing: [0, 1, 0], width: 0.026, symmetry: 2, pregrasp: 0.08}
+      - {name: top, position: [-0.045, 0, 0.015], approach: [0, 0, -1], closing: [0, 1, 0], width: 0.026, symmetry: 2, pregrasp: 0.08}
   butter_knife:
     label: ButterKnife
     category: cutlery
@@ -131,7 +131,7 @@ types:
       - {type: box, pos: [0.045, 0, 0.003], size: [0.05, 0.01, 0.0025], rgba: [0.72, 0.73, 0.75, 1]}
       - {type: box, pos: [-0.05, 0, 0.005], size: [0.045, 0.008, 0.005], rgba: [0.3, 0.22, 0.15, 1]}
     grasps:
-      - {name: top, position: [-0.05, 0, 0.01], approach: [0, 0, -1], closing: [0, 1, 0], width: 0.022, symmetry: 2, pregrasp: 0.08}
+      - {name: top, position: [-0.05, 0, 0.015], approach: [0, 0, -1], closing: [0, 1, 0], width: 0.022, symmetry: 2, pregrasp: 0.08}
   fish_knife:
     label: FishKnife
     category: cutlery
@@ -145,7 +145,7 @@ types:
       - {type: box, pos: [0.05, 0, 0.003], size: [0.055, 0.0135, 0.0025], rgba: [0.72, 0.73, 0.75, 1]}
       - {type: box, pos: [-0.055, 0, 0.005], size: [0.05, 0.008, 0.005], rgba: [0.72, 0.73, 0.75, 1]}
     grasps:
-      - {name: top, position: [-0.055, 0, 0.01], approach: [0, 0, -1], closing: [0, 1, 0], width: 0.028, symmetry: 2, pregrasp: 0.08}
+      - {name: top, position: [-0.055, 0, 0.015], approach: [0, 0, -1], closing: [0, 1, 0], width: 0.028, symmetry: 2, pregrasp: 0.08}
   muesli_box:
     label: MuesliBox
     category: food

@@ -11,8 +11,10 @@ rays-per-box: 9
 min-visible-fraction: 0.2
 # a visible object is missed with this probability (seeded, reproducible)
 false-negative-rate: 0.05
-# Gaussian noise on the reported pose (std. dev.)
+# Gaussian noise on the reported horizontal position (std. dev.)
 position-noise: 0.005
+# ... on its height (objects on a support are fitted onto the support's plane)
+height-noise: 0.001
 yaw-noise: 0.03
 # dimensions are reported with this relative noise (std. dev.)
 dimension-noise: 0.03

@@ -159,7 +159,9 @@ const Plan<void(const Designator&)> move_arm{
       const int a = arm_index(arm);
       if (motion == "pre-grasp" || motion == "grasp") {
         const Pose frame = frame_from_json(action.at("grasp-frame"));
-        throw_on_failure(motion == "pre-grasp" ? body.pregrasp(a, object, frame)
+        const double width =
+            action.has("grasp-width") ? action.at("grasp-width").get<double>() : 0.0;
+        throw_on_failure(motion == "pre-grasp" ? body.pregrasp(a, object, frame, width)
                                                : body.grasp(a, object, frame));
         return;
       }
@@ -259,14 +261,16 @@ const Plan<void(const std::string&, const std::string&)> close_container{
       robot().closed(container);
     }};
 
+const Grasp& knowledge_grasp(const std::string& object_type, const std::string& grasp_name) {
+  for (const auto& candidate : robot().knowledge().grasps(object_type)) {
+    if (candidate.name == grasp_name) return candidate;
+  }
+  throw std::out_of_range("no grasp '" + grasp_name + "' for " + object_type);
+}
+
 Pose grasp_frame(const std::string& object_type, const std::string& grasp_name, double object_yaw,
                  double object_x, double object_y, double bx, double by, double tilt) {
-  const KnowledgeBase& kb = robot().knowledge();
-  const Grasp* g = nullptr;
-  for (const auto& candidate : kb.grasps(object_type)) {
-    if (candidate.name == grasp_name) g = &candidate;
-  }
-  if (!g) throw std::out_of_range("no grasp '" + grasp_name + "' for " + object_type);
+  const Grasp* g = &knowledge_grasp(object_type, grasp_name);
   const Eigen::Vector3d approach(g->approach[0], g->approach[1], g->approach[2]);
   const Eigen::Vector3d closing(g->closing[0], g->closing[1], g->closing[2]);
   const Eigen::Vector3d position(g->position[0], g->position[1], g->position[2]);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "planner/pose.h"
+#include "scenario/knowledge/knowledge.h"
 #include "scenario/plans/designator.h"
 #include "scenario/plans/plan.h"
 #include "scenario/process/outcome.h"
@@ -59,6 +60,9 @@ extern const Plan<void(const std::string&)> park_arm;
 /// Open (degree > 0) or close (degree 0) a knowledge-base container with `arm`.
 extern const Plan<void(const std::string&, const std::string&, double)> open_container;
 extern const Plan<void(const std::string&, const std::string&)> close_container;
+
+/// The knowledge base's grasp `grasp` of `object_type` (std::out_of_range if it has none).
+const Grasp& knowledge_grasp(const std::string& object_type, const std::string& grasp);
 
 /// The grasp frame of a knowledge-base grasp for an object whose yaw is `object_yaw`, seen by
 /// a robot at base position (bx, by): the grasp rotated about the object's z axis within its

@@ -5,6 +5,7 @@
 // makes one current for the plan thread.
 #pragma once
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <set>
@@ -21,11 +22,14 @@ namespace autoexp::scenario::plans {
 
 /// Tunable settings of the table-setting plans (metres, radians, counts).
 struct PlanConfig {
-  int search_retries = 1;             ///< looks again at a place after a miss (perception noise)
-  int grasp_retries = 1;              ///< same grasp again after a manipulation failure
-  int regrasp_retries = 2;            ///< re-grasps of a lost object during transport
-  int placement_attempts = 6;         ///< spots (each approached anew) tried per placement
-  double torso_height = 0.25;         ///< torso lift used while working (m)
+  int search_retries = 1;      ///< looks again at a place after a miss (perception noise)
+  int grasp_retries = 1;       ///< same grasp again after a manipulation failure
+  int regrasp_retries = 2;     ///< re-grasps of a lost object during transport
+  int placement_attempts = 6;  ///< spots (each approached anew) tried per placement
+  double torso_height = 0.25;  ///< torso lift used while working (m)
+  /// Grasping low (below about 0.6 m: the lower drawers, shelves and racks) the torso goes
+  /// down to the object's height plus this (the shoulders then ~0.45 m above the object).
+  double grasp_torso_offset = -0.34;
   double side_grasp_tilt = 0.5;       ///< side grasps tipped down by this (rad)
   double placement_clearance = 0.02;  ///< free margin around a placed object's footprint
   double placement_lift = 0.002;      ///< put-down height above the surface (m)
@@ -33,6 +37,11 @@ struct PlanConfig {
   /// Turns (rad about the vertical) of a held object tried in turn when putting it down fails
   /// for an unreachable orientation.
   std::vector<double> placement_turns{0.0, 0.4, -0.4, 0.8, -0.8};
+
+  /// The torso lift for grasping an object that rests at height `z` (m).
+  double grasp_torso(double z) const {
+    return std::clamp(z + grasp_torso_offset, 0.0, torso_height);
+  }
 };
 
 /// Everything the plans of one episode act on. The references must outlive it.

@@ -61,6 +61,13 @@ void annotate_relative_pose(double ox, double oy, double object_yaw) {
   rtp("torso-height", robot().world().joint_position("torso_lift_joint"));
 }
 
+/// Moves the torso to `height` unless it is there already (within 1 cm).
+void set_torso(double height) {
+  if (std::abs(robot().world().joint_position("torso_lift_joint") - height) > 0.01) {
+    move_torso(height);
+  }
+}
+
 /// The first valid arm (with_context "valid-arms") that holds nothing, or "".
 std::string free_arm() {
   Robot& r = robot();
@@ -341,8 +348,11 @@ const Plan<Designator(const Designator&, const Designator&)> pick_up_object{
       on_abandon("release and park " + arm, [] { release_everything(); });
       open_gripper(arm);
       const nlohmann::json frame_data = frame_json(frame);
-      move_arm(Designator::action(
-          {{"arm", arm}, {"motion", "pre-grasp"}, {"object", name}, {"grasp-frame", frame_data}}));
+      move_arm(Designator::action({{"arm", arm},
+                                   {"motion", "pre-grasp"},
+                                   {"object", name},
+                                   {"grasp-frame", frame_data},
+                                   {"grasp-width", knowledge_grasp(type, grasp).width}}));
       move_arm(Designator::action(
           {{"arm", arm}, {"motion", "grasp"}, {"object", name}, {"grasp-frame", frame_data}}));
       close_gripper(arm, name);
@@ -406,6 +416,7 @@ const Plan<Designator(const Designator&)> fetch_object{
           [&]() -> Designator {
             annotate_base(base);
             navigate(base_designator(base, name));
+            set_torso(r.config().grasp_torso(at[2]));
             // Look again from here: refines the pose (or the object is hidden from here).
             look_towards(at, name);
             const Designator seen =
@@ -447,6 +458,7 @@ const Plan<Designator(const Designator&)> fetch_object{
           on<NavigationFailure>("next-base-pose", next_base),
           on<ManipulationFailure>("next-base-pose", next_base),
           on<ObjectNotFound>("next-base-pose", next_base));
+      set_torso(r.config().torso_height);
       // Close what the search opened, with the free hand (left open if that fails).
       const std::vector<std::string> open = r.open_containers();
       for (const auto& container : open) {

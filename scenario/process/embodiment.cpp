@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "learners/random.h"
@@ -130,7 +131,33 @@ Outcome Embodiment::reach_joints(int arm, const Eigen::VectorXd& q, const std::s
   planner::ArmPlannerOptions options = config_.arm_planning;
   options.seed = next_seed();
   const Eigen::VectorXd start = robot().arm_positions(data(), arm);
-  return execute_arm(o, arm_planner_.plan_to_joints(arm, start, q, options));
+  planner::ArmPlanResult plan = arm_planner_.plan_to_joints(arm, start, q, options);
+  if (plan.start_in_collision) {
+    const std::vector<std::string> loose = loose_objects_touching();
+    if (!loose.empty()) {
+      auto scope = scene_.without_objects(loose);
+      plan = arm_planner_.plan_to_joints(arm, start, q, options);
+    }
+  }
+  return execute_arm(o, plan);
+}
+
+std::vector<std::string> Embodiment::loose_objects_touching() {
+  // From the simulation's contacts (the planning scene's own checks would move its state).
+  std::vector<std::string> loose;
+  const mjModel* m = model();
+  const mjData* d = data();
+  for (int i = 0; i < d->ncon; ++i) {
+    const int b1 = m->geom_bodyid[d->contact[i].geom1];
+    const int b2 = m->geom_bodyid[d->contact[i].geom2];
+    for (const auto& [self, other] : {std::pair{b1, b2}, std::pair{b2, b1}}) {
+      if (!robot().is_robot_body(self) || robot().is_robot_body(other)) continue;
+      const char* name = mj_id2name(m, mjOBJ_BODY, m->body_rootid[other]);
+      if (!name || !scene_.is_registered(name) || scene_.attached_arm(name)) continue;
+      if (std::find(loose.begin(), loose.end(), name) == loose.end()) loose.emplace_back(name);
+    }
+  }
+  return loose;
 }
 
 Outcome Embodiment::move_linear(int arm, const Pose& tcp, const std::string& primitive, bool check,

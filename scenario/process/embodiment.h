@@ -31,8 +31,10 @@ struct ProcessConfig {
   planner::PlanningSceneConfig scene;
   double pregrasp_distance = 0.10;  ///< TCP stand-off before the linear approach
   /// Safety distance of the straight approach into a grasp (the fingers may pass this close to
-  /// the object's neighbours, e.g. cutlery side by side in a drawer); elsewhere the scene's.
+  /// the object's neighbours, e.g. cutlery side by side in a drawer) and of the way back out
+  /// of a put-down; elsewhere the scene's.
   double approach_padding = 0.003;
+  double pregrasp_clearance = 0.015;   ///< finger opening beyond the object's half width
   int approach_attempts = 6;           ///< pre-grasp IK solutions tried for a free approach
   double lift_height = 0.06;           ///< linear lift after enclosing
   double putdown_clearance = 0.06;     ///< pre-putdown height above the put-down pose
@@ -87,7 +89,8 @@ class Embodiment {
   /// `object` names what the motion is for in the outcome (default: the held object).
   Outcome reach(int arm, const planner::Pose& tcp, const std::string& primitive = "reach",
                 const std::string& object = "");
-  /// Free motion to joint values.
+  /// Free motion to joint values. Loose objects the robot touches when it starts (a dropped
+  /// plate lying against the elbow, say) do not block it: the arm pushes them aside.
   Outcome reach_joints(int arm, const Eigen::VectorXd& q, const std::string& primitive);
   /// Straight-line TCP motion; `check` = collision checks on the way (objects in
   /// `ignore` never count).
@@ -118,7 +121,10 @@ class Embodiment {
                              const std::vector<std::string>& ignore, const std::string& primitive,
                              const std::string& object);
   /// Opens the gripper and moves to the pre-grasp pose (pregrasp_distance before the grasp).
-  Outcome pregrasp(int arm, const std::string& object, const planner::Pose& object_to_grasp);
+  /// With the grasp's object `width` (> 0) the fingers open only pregrasp_clearance wider on
+  /// each side, so they pass between neighbours (cutlery side by side in a drawer).
+  Outcome pregrasp(int arm, const std::string& object, const planner::Pose& object_to_grasp,
+                   double width = 0.0);
   /// Linear approach into the grasp pose, the object ignored (force grasp).
   Outcome grasp(int arm, const std::string& object, const planner::Pose& object_to_grasp);
   /// Closes the gripper; the weld engages only if both fingers touch the object, then the
@@ -176,6 +182,8 @@ class Embodiment {
     std::unique_ptr<InHandMonitor> monitor;
   };
   Outcome execute_arm(Outcome outcome, const planner::ArmPlanResult& plan);
+  /// Registered objects, not held, that the robot touches in the simulation now.
+  std::vector<std::string> loose_objects_touching();
 
   ProcessConfig config_;
   planner::Controller controller_;

@@ -1,6 +1,8 @@
 // Embodiment: picking up and putting down objects (thesis Figure 4.8a/b, section 4.3.3).
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "scenario/process/embodiment.h"
 #include "scenario/process/grasp_fixation.h"
 
@@ -57,9 +59,14 @@ Outcome Embodiment::reach_for_approach(int arm, const Pose& pre, const Pose& at,
   return finish(o);
 }
 
-Outcome Embodiment::pregrasp(int arm, const std::string& object, const Pose& object_to_grasp) {
+Outcome Embodiment::pregrasp(int arm, const std::string& object, const Pose& object_to_grasp,
+                             double width) {
   const planner::ArmConfig& ac = robot().config().arms.at(static_cast<std::size_t>(arm));
-  controller_.set_gripper(arm, ac.gripper.open);
+  // A finger's travel is half the gap between the pads.
+  const double opening = width > 0.0
+                             ? std::min(ac.gripper.open, 0.5 * width + config_.pregrasp_clearance)
+                             : ac.gripper.open;
+  controller_.set_gripper(arm, opening);
   controller_.wait_gripper(arm, 0.5);
   const Pose offset = planner::make_pose(Eigen::Vector3d(config_.pregrasp_distance, 0.0, 0.0),
                                          Eigen::Quaterniond::Identity());
@@ -212,11 +219,14 @@ Outcome Embodiment::unhand(int arm, const std::string& object) {
   auto scope = scene_.without_objects(ignore);
   const Eigen::VectorXd start = robot().arm_positions(data(), arm);
   planner::ArmPlanResult plan;
+  // The way back out passes as close to the support and the neighbours as the way in did.
+  const double saved = scene_.set_padding(config_.approach_padding);
   for (const Pose& target : targets) {
     o.pose = target;
     plan = arm_planner_.plan_linear(arm, start, target, config_.linear, config_.ik);
     if (plan.status == MotionStatus::kSuccess) break;
   }
+  scene_.set_padding(saved);
   return execute_arm(o, plan);
 }
 

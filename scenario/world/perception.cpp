@@ -103,7 +103,9 @@ std::vector<PerceivedObject> Perception::see(const PerceptionQuery& query,
     const Pose truth = world_->object_pose(o.name);
     PerceivedObject p;
     p.pose = truth;
-    for (int k = 0; k < 3; ++k) p.pose.position[k] += rng_.normal(0.0, cfg.position_noise);
+    for (int k = 0; k < 3; ++k) {
+      p.pose.position[k] += rng_.normal(0.0, k < 2 ? cfg.position_noise : cfg.height_noise);
+    }
     const double yaw = rng_.normal(0.0, cfg.yaw_noise);
     const mjtNum dq[4] = {std::cos(yaw / 2), 0, 0, std::sin(yaw / 2)};
     mjtNum q[4];

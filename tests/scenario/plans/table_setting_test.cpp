@@ -184,6 +184,48 @@ TEST_CASE("table setting: a closed drawer is opened for a knife, searched, and c
   CHECK(data.outcome == result.outcome);
 }
 
+TEST_CASE("table setting: a spoon between two knives in a drawer is picked up from above",
+          "[plans][episode][drawer][cutlery]") {
+  test::TempDir dir("cutlery");
+  EpisodeOptions options = small_episode(dir.path(), 9);
+  // Side by side, 6 cm apart (2 cm between their edges), in the front half of the sink's top drawer
+  // (what comes out of the counter when it is opened).
+  const KitchenLayout::Frame& inside = layout().region("drawer_sink_top");
+  const Vec3 front{inside.pos[0], inside.pos[1] - 0.06, inside.pos[2]};
+  const double yaw = inside.yaw;
+  auto beside = [&](double offset) {
+    return Vec3{front[0] - std::sin(yaw) * offset, front[1] + std::cos(yaw) * offset, front[2]};
+  };
+  options.scene = SceneSpec{};
+  options.scene->objects.push_back(
+      {"spoon_0", "spoon", "drawer_sink_top", front, yaw, true, "needed"});
+  options.scene->objects.push_back(
+      {"fish_knife_0", "fish_knife", "drawer_sink_top", beside(0.06), yaw, true, "clutter"});
+  options.scene->objects.push_back(
+      {"fish_knife_1", "fish_knife", "drawer_sink_top", beside(-0.06), yaw, true, "clutter"});
+  Task spoon;
+  spoon.object = {"spoon", "Spoon"};
+  spoon.destination = cup_task().destination;
+  spoon.destination.regions = {"right"};
+  options.tasks = std::vector<Task>{spoon};
+  options.context = {{"search-locations", {"drawer_sink_top"}}};
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  const recorder::EpisodeData data = load(result.episode_db);
+  std::string failures;
+  for (const auto& f : data.failures) failures += f.failure_class + ": " + f.message + "\n";
+  INFO(failures);
+  // The fingers pass between the knives and stop above the drawer's floor: the first grasp
+  // tried succeeds.
+  const auto picks = contexts_of(data, "PickingUpAnObject");
+  REQUIRE(!picks.empty());
+  CHECK(*picks.front()->success);
+  for (const auto& f : data.failures) {
+    CHECK(f.message.find("touches fish_knife") == std::string::npos);
+    CHECK(f.message.find("finger_link touches drawer_sink_top") == std::string::npos);
+  }
+}
+
 TEST_CASE("table setting: an absent object gives object-not-found, escalated and recorded",
           "[plans][episode][absent]") {
   test::TempDir dir("absent");

@@ -199,3 +199,22 @@ TEST_CASE("process: base_pose_free tells a free stand from one inside the island
   CHECK(here.x == Approx(0.0).margin(0.01));
   CHECK(here.y == Approx(0.0).margin(0.01));
 }
+
+TEST_CASE("process: a loose object against the arm does not keep it from parking", "[park]") {
+  testing::Kitchen k;
+  Embodiment& body = *k.body;
+  const int arm = body.arm("left");
+  // A cup (known to the planning scene) held against the outside of the parked left elbow,
+  // as a dropped object can come to rest.
+  body.scene().register_object("cup_0");
+  const int elbow = mj_name2id(k.model.get(), mjOBJ_BODY, "l_elbow_flex_link");
+  const double* at = k.data->xpos + 3 * elbow;
+  k.place("cup_0", autoexp::planner::make_pose(Eigen::Vector3d(at[0], at[1] + 0.07, at[2] - 0.05),
+                                               Eigen::Quaterniond::Identity()));
+  bool touching = false;
+  for (const auto& c : body.scene().collisions()) touching = touching || c.body2 == "cup_0";
+  REQUIRE(touching);
+  const Outcome o = body.park(arm);
+  INFO(to_json(o).dump());
+  CHECK(o.ok());
+}
