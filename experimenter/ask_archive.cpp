@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 
 #include "experimenter/internal/sqlite.h"
 #include "recorder/error.h"
@@ -176,8 +177,20 @@ void AskArchive::load_memory_facts(std::vector<EpisodeInfo>& episodes) const {
   Statement failures(db(),
                      "SELECT failure_class, count(*) FROM em_failures WHERE episode_id = ? "
                      "GROUP BY failure_class ORDER BY failure_class");
+  Statement placed(db(),
+                   "SELECT value FROM em_metadata WHERE episode_id = ? AND key = 'tasks-placed'");
   for (auto& e : episodes) {
     if (!e.em_episode_id) continue;
+    placed.reset();
+    placed.bind(1, *e.em_episode_id);
+    if (placed.step()) {
+      long long k = 0, n = 0;
+      if (std::sscanf(placed.column_text(0).c_str(), "%lld/%lld", &k, &n) == 2 && k >= 0 &&
+          k <= n) {
+        e.tasks_placed = k;
+        e.tasks_total = n;
+      }
+    }
     m.reset();
     m.bind(1, *e.em_episode_id);
     if (m.step()) {

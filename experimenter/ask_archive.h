@@ -91,6 +91,9 @@ struct EpisodeInfo {
   /// outcome: every top-level context of the memory succeeded).
   bool success = false;
   std::map<std::string, std::int64_t> failures;  ///< failures thrown, by class
+  /// Tasks the episode placed of those it had (the memory's "tasks-placed" "k/n"; 0/0 when
+  /// the worker did not record it).
+  std::int64_t tasks_placed = 0, tasks_total = 0;
 };
 
 /// A model_versions row and what its directory holds.

@@ -15,6 +15,7 @@
 #include "experimenter/experiment_parser.h"
 #include "experimenter/ingest_glue.h"
 #include "experimenter/internal/campaign_context.h"
+#include "experimenter/learning_curve.h"
 #include "experimenter/progress.h"
 #include "experimenter/replay.h"
 #include "experimenter/report.h"
@@ -265,6 +266,7 @@ void add_commands(CLI::App& app) {
   add_replay_command(app);
   add_ask_command(app);
   add_campaign_export_command(app);
+  add_learning_curve_command(app);
 }
 
 }  // namespace autoexp::experimenter

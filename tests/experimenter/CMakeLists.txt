@@ -3,6 +3,7 @@ autoexp_add_test(experimenter_test
   SOURCES parser_test.cpp matcher_test.cpp variance_test.cpp episode_runner_test.cpp
           campaign_test.cpp ingest_test.cpp model_schedule_test.cpp test_support.cpp
           report_test.cpp replay_test.cpp ask_test.cpp campaign_export_test.cpp
+          learning_curve_test.cpp
           morning_support.cpp
   LIBS autoexp::experimenter PNG::PNG)
 # A worker that writes a real episode.db (through the recorder) for the ingest tests.
