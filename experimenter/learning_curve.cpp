@@ -139,7 +139,7 @@ std::string format_learning_curve(const LearningCurve& curve) {
     return out;
   }
   out += "\nmatched: control episodes vs the batch-0 episodes they re-run (same seed, variance)\n";
-  out += fmt::format("{:<20} {:>5}  {:<18} {:<18} {:<22} {:<8} {:<18} {:<18} {:<8} {:<12}\n",
+  out += fmt::format("{:<20} {:>5}  {:<22} {:<22} {:<22} {:<6} {:<18} {:<18} {:<6} {:<12}\n",
                      "batch", "pairs", "failures/ep b0", "failures/ep now", "paired change",
                      "ratio", "duration b0", "duration now", "ratio", "placed b0→now");
   for (const auto& m : curve.matched) {
@@ -148,7 +148,7 @@ std::string format_learning_curve(const LearningCurve& curve) {
                               : std::string("-");
     };
     out += fmt::format(
-        "{:<20} {:>5}  {:<18} {:<18} {:<22} {:<8} {:<18} {:<18} {:<8} {:.2f}→{:.2f}\n", m.batch,
+        "{:<20} {:>5}  {:<22} {:<22} {:<22} {:<6} {:<18} {:<18} {:<6} {:.2f}→{:.2f}\n", m.batch,
         m.pairs, interval(m.failures_before, "{:.1f}"), interval(m.failures_after, "{:.1f}"),
         interval(m.failures_change, "{:+.1f}"), ratio(m.failures_after, m.failures_before),
         interval(m.duration_before, "{:.0f}"), interval(m.duration_after, "{:.0f}"),

@@ -1,4 +1,4 @@
-# One evening of the experience loop: 4 batches of 40 episodes (~1.5 h on 2 cores here), half
+# One evening of the experience loop: 3 batches of 26 episodes (~1 h on 2 cores here), half
 # of every later batch re-running batch-0 seeds and variances. The full campaign and what it
 # does: experiments/tablesetting-learning.yaml; the figures per batch:
 #   autoexp learning-curve --archive runs/tablesetting-learning-evening/archive.db
@@ -51,10 +51,10 @@ workers:
         message: "episode finished, episode.db complete"
     timeout: 900
 campaign:
-  episodes: 160
+  episodes: 78
   jobs: 2
   seed: 20261214
   learning:
-    batch-episodes: 40
+    batch-episodes: 26
     control-share: 0.5
     timeout: 1800

@@ -175,6 +175,14 @@ std::vector<ResidenceEntry> KnowledgeBase::possible_residence_locations(
   return out;
 }
 
+std::vector<ResidenceEntry> KnowledgeBase::household_locations(const std::string& type) const {
+  auto it = household_by_type_.find(type);
+  if (it != household_by_type_.end()) return it->second;
+  auto ct = household_by_category_.find(object_type(type).category);
+  if (ct != household_by_category_.end()) return ct->second;
+  return usual_locations(type);
+}
+
 bool KnowledgeBase::is_usual_location(const std::string& type,
                                       const std::string& location_name) const {
   const auto usual = usual_locations(type);

@@ -246,6 +246,10 @@ class KnowledgeBase {
   std::vector<ResidenceEntry> possible_residence_locations(const std::string& type) const;
   /// True when `location` is one of the type's usual locations.
   bool is_usual_location(const std::string& type, const std::string& location) const;
+  /// Where the simulated household really keeps objects of `type` (household.yaml, by type,
+  /// else by category; else the robot's usual locations): the world's scene sampler draws
+  /// from this, the robot's plans never read it — experience must find the difference.
+  std::vector<ResidenceEntry> household_locations(const std::string& type) const;
 
   // --- configuration of the generators ---
   const SamplerRules& sampler_rules() const { return sampler_; }
@@ -282,6 +286,8 @@ class KnowledgeBase {
   std::map<std::string, Table> tables_;
   std::map<std::string, std::vector<ResidenceEntry>> residence_by_type_;
   std::map<std::string, std::vector<ResidenceEntry>> residence_by_category_;
+  std::map<std::string, std::vector<ResidenceEntry>> household_by_type_;
+  std::map<std::string, std::vector<ResidenceEntry>> household_by_category_;
   double unusual_prior_ = 0.01;
   SamplerRules sampler_;
   SceneConfig scene_;

@@ -415,11 +415,19 @@ struct KnowledgeLoader {
     }
   }
 
-  void residence() {
-    YamlReader r(file("residence.yaml"), &problems);
-    YAML::Node root = open("residence.yaml", r);
+  /// residence.yaml (the robot's knowledge) or household.yaml (where the simulated household
+  /// really keeps things): `categories` and `types` with prior-weighted location lists.
+  void residence_lists(const char* name, bool with_unusual_prior,
+                       std::map<std::string, std::vector<ResidenceEntry>>& by_category,
+                       std::map<std::string, std::vector<ResidenceEntry>>& by_type) {
+    YamlReader r(file(name), &problems);
+    YAML::Node root = open(name, r);
     if (!root) return;
-    r.check_keys(root, {"categories", "types", "unusual-prior"}, "residence.yaml");
+    if (with_unusual_prior) {
+      r.check_keys(root, {"categories", "types", "unusual-prior"}, name);
+    } else {
+      r.check_keys(root, {"categories", "types"}, name);
+    }
     auto entries = [&](const YAML::Node& list, const std::string& what) {
       std::vector<ResidenceEntry> out;
       if (!r.expect_sequence(list, what)) return out;
@@ -446,19 +454,26 @@ struct KnowledgeLoader {
     if (root["categories"] && r.expect_map(root["categories"], "categories")) {
       for (const auto& entry : root["categories"]) {
         const std::string c = r.string(entry.first, "category");
-        kb.residence_by_category_[c] = entries(entry.second, "category " + c);
+        by_category[c] = entries(entry.second, "category " + c);
       }
     }
     if (root["types"] && r.expect_map(root["types"], "types")) {
       for (const auto& entry : root["types"]) {
         const std::string t = r.string(entry.first, "object type");
-        pending_types.push_back({t, entry.first, "residence.yaml"});
-        kb.residence_by_type_[t] = entries(entry.second, "type " + t);
+        pending_types.push_back({t, entry.first, name});
+        by_type[t] = entries(entry.second, "type " + t);
       }
     }
-    if (root["unusual-prior"]) {
+    if (with_unusual_prior && root["unusual-prior"]) {
       kb.unusual_prior_ = r.number_in(root["unusual-prior"], 0.0, 1.0, "unusual-prior");
     }
+  }
+
+  void residence() {
+    residence_lists("residence.yaml", true, kb.residence_by_category_, kb.residence_by_type_);
+  }
+  void household() {
+    residence_lists("household.yaml", false, kb.household_by_category_, kb.household_by_type_);
   }
 
   void sampler() {
@@ -677,6 +692,7 @@ KnowledgeBase KnowledgeBase::load(const std::filesystem::path& dir) {
   loader.objects();
   loader.furniture();
   loader.residence();
+  loader.household();
   loader.sampler();
   loader.scene();
   loader.perception();

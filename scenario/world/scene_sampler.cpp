@@ -111,13 +111,18 @@ struct Sampler {
     return false;
   }
 
-  /// A location for an object: with the unusual probability one it fits in but does not
-  /// usually reside at, otherwise a usual one by its prior.
+  /// A location for an object: with the unusual probability one it fits in but the household
+  /// does not keep it at, otherwise one of the household's places by its prior (the robot's
+  /// knowledge base may expect it elsewhere: household.yaml).
   std::string choose_location(const std::string& type, bool& usual) {
-    const auto& usual_locations = kb.usual_locations(type);
+    const std::vector<ResidenceEntry> usual_locations = kb.household_locations(type);
+    auto kept_at = [&](const std::string& name) {
+      return std::any_of(usual_locations.begin(), usual_locations.end(),
+                         [&](const ResidenceEntry& e) { return e.location == name; });
+    };
     std::vector<std::string> unusual;
     for (const auto& name : kb.locations()) {
-      if (kb.fits(type, name) && !kb.is_usual_location(type, name)) unusual.push_back(name);
+      if (kb.fits(type, name) && !kept_at(name)) unusual.push_back(name);
     }
     usual = !rng.bernoulli(kb.scene_config().unusual_place_probability) || unusual.empty();
     if (!usual) {

@@ -65,6 +65,36 @@ TEST_CASE("world: the availability factor scales the needed instances", "[world]
   CHECK(count_roles(s, "milk_box")["extra"] == 1);
 }
 
+// True when the household keeps objects of `type` at `location` (household.yaml).
+bool kept_at(const std::string& type, const std::string& location) {
+  for (const auto& e : kb().household_locations(type)) {
+    if (e.location == location) return true;
+  }
+  return false;
+}
+
+TEST_CASE("world: objects start where the household keeps them, not where the robot expects",
+          "[world][scene]") {
+  std::map<std::string, int> cups;
+  int total = 0;
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    for (const auto& o : scene(kMary, {{"object-availability-factor", 1.0}}, seed).objects) {
+      if (o.type != "cup" || o.role != "needed") continue;
+      ++cups[o.location];
+      ++total;
+    }
+  }
+  REQUIRE(total > 100);
+  // The household: sink area 0.7, dishwasher 0.3 (then 15% anywhere else); the robot's
+  // residence.yaml puts the cupboard's top shelf first.
+  CHECK(kb().usual_locations("cup").front().location == "cupboard_top_shelf");
+  CHECK(static_cast<double>(cups["sink_area"] + cups["dishwasher_rack"]) / total > 0.75);
+  CHECK(static_cast<double>(cups["cupboard_top_shelf"]) / total < 0.1);
+  // A type the household file does not name is kept where the robot's knowledge says.
+  CHECK(kb().household_locations("vase").front().location ==
+        kb().usual_locations("vase").front().location);
+}
+
 TEST_CASE("world: objects are usually, not always, where they belong", "[world][scene]") {
   int objects = 0, unusual = 0, clutter = 0, clutter_in_seat = 0, obstacles = 0, chairs_out = 0;
   std::map<std::string, int> locations;
@@ -74,7 +104,7 @@ TEST_CASE("world: objects are usually, not always, where they belong", "[world][
       if (o.role == "needed" || o.role == "extra" || o.role == "distractor") {
         ++objects;
         unusual += !o.usual;
-        CHECK(o.usual == kb().is_usual_location(o.type, o.location));
+        CHECK(o.usual == kept_at(o.type, o.location));
         CHECK(kb().fits(o.type, o.location));
         ++locations[o.location];
       } else if (o.role == "clutter") {
