@@ -139,19 +139,21 @@ std::string format_learning_curve(const LearningCurve& curve) {
     return out;
   }
   out += "\nmatched: control episodes vs the batch-0 episodes they re-run (same seed, variance)\n";
-  out += fmt::format("{:<20} {:>5}  {:<22} {:<22} {:<22} {:<6} {:<18} {:<18} {:<6} {:<12}\n",
-                     "batch", "pairs", "failures/ep b0", "failures/ep now", "paired change",
-                     "ratio", "duration b0", "duration now", "ratio", "placed b0→now");
+  out +=
+      fmt::format("{:<20} {:>5}  {:<22} {:<22} {:<22} {:<6} {:<18} {:<18} {:<20} {:<6} {:<12}\n",
+                  "batch", "pairs", "failures/ep b0", "failures/ep now", "paired change", "ratio",
+                  "duration b0", "duration now", "paired change", "ratio", "placed b0→now");
   for (const auto& m : curve.matched) {
     auto ratio = [](const Estimate& after, const Estimate& before) {
       return before.value > 0 ? fmt::format("{:.2f}", after.value / before.value)
                               : std::string("-");
     };
     out += fmt::format(
-        "{:<20} {:>5}  {:<22} {:<22} {:<22} {:<6} {:<18} {:<18} {:<6} {:.2f}→{:.2f}\n", m.batch,
-        m.pairs, interval(m.failures_before, "{:.1f}"), interval(m.failures_after, "{:.1f}"),
-        interval(m.failures_change, "{:+.1f}"), ratio(m.failures_after, m.failures_before),
-        interval(m.duration_before, "{:.0f}"), interval(m.duration_after, "{:.0f}"),
+        "{:<20} {:>5}  {:<22} {:<22} {:<22} {:<6} {:<18} {:<18} {:<20} {:<6} {:.2f}→{:.2f}\n",
+        m.batch, m.pairs, interval(m.failures_before, "{:.1f}"),
+        interval(m.failures_after, "{:.1f}"), interval(m.failures_change, "{:+.1f}"),
+        ratio(m.failures_after, m.failures_before), interval(m.duration_before, "{:.0f}"),
+        interval(m.duration_after, "{:.0f}"), interval(m.duration_change, "{:+.0f}"),
         ratio(m.duration_after, m.duration_before), m.placed_before.value, m.placed_after.value);
   }
   return out;
