@@ -98,7 +98,15 @@ ArmPlanResult ArmPlanner::plan_to_joints(int arm, const Eigen::VectorXd& start,
     result.start_in_collision = std::string_view(which) == "start";
     return false;
   };
-  if (!check_endpoint(start, "start") || !check_endpoint(goal, "goal")) {
+  std::optional<Eigen::VectorXd> escaped;
+  auto check_start = [&]() -> bool {
+    if (check_endpoint(start, "start")) return true;
+    escaped = escape_start(arm, start, options);
+    if (!escaped) return false;
+    result.detail.clear();
+    return true;
+  };
+  if (!check_start() || !check_endpoint(goal, "goal")) {
     result.status = MotionStatus::kPlanningFailed;
     result.checks = scene_.check_count() - checks_before;
     return result;
@@ -142,7 +150,8 @@ ArmPlanResult ArmPlanner::plan_to_joints(int arm, const Eigen::VectorXd& start,
     }
     inside[j] = std::clamp(start[j], lower, upper);
   }
-  const bool clamped = inside != start;
+  if (escaped) inside = *escaped;
+  const bool clamped = inside != start;  // the path's first step: into the limits, or clear
   ob::ScopedState<ob::RealVectorStateSpace> s(space);
   ob::ScopedState<ob::RealVectorStateSpace> g(space);
   for (unsigned j = 0; j < n; ++j) {
@@ -189,6 +198,29 @@ ArmPlanResult ArmPlanner::plan_to_joints(int arm, const Eigen::VectorXd& start,
   std::vector<const ob::State*> states(path->getStates().begin(), path->getStates().end());
   finish(states);
   return result;
+}
+
+std::optional<Eigen::VectorXd> ArmPlanner::escape_start(int arm, const Eigen::VectorXd& start,
+                                                        const ArmPlannerOptions& options) {
+  if (options.start_escape_radius <= 0.0 || options.start_escape_samples <= 0) return std::nullopt;
+  const ArmModel& a = scene_.robot().arm(arm);
+  Eigen::VectorXd centre = start;
+  for (Eigen::Index j = 0; j < centre.size(); ++j)
+    centre[j] = std::clamp(start[j], a.joints[static_cast<std::size_t>(j)].lower,
+                           a.joints[static_cast<std::size_t>(j)].upper);
+  Rng rng(stream_seed(options.seed, "start-escape"));
+  Eigen::VectorXd q = centre;
+  // Nearest first: the radius grows with the samples, so the first free state is a short step.
+  for (int k = 1; k <= options.start_escape_samples; ++k) {
+    const double radius = options.start_escape_radius * k / options.start_escape_samples;
+    for (Eigen::Index j = 0; j < q.size(); ++j) {
+      const auto& joint = a.joints[static_cast<std::size_t>(j)];
+      q[j] = std::clamp(centre[j] + rng.uniform(-radius, radius), joint.lower, joint.upper);
+    }
+    if (valid_state(arm, q, options.workspace_split, options.split_margin)) return q;
+  }
+  scene_.set_arm(arm, start);
+  return std::nullopt;
 }
 
 ArmPlanResult ArmPlanner::plan_to_pose(int arm, const Eigen::VectorXd& start, const Pose& tcp_goal,

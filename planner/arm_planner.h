@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,12 @@ struct ArmPlannerOptions {
   /// settle slightly outside); it is planned from the nearest point inside. Further out:
   /// planning-failed.
   double limit_tolerance = 0.05;
+  /// A start that collides (an arm pressed against a door or a counter by physics) is left
+  /// by a first step to a nearby collision-free state at most this far (rad, each joint),
+  /// found among `start_escape_samples` seeded samples of growing radius (MoveIt's "fix
+  /// start state" adapter does the same). 0 = a colliding start fails.
+  double start_escape_radius = 0.1;
+  int start_escape_samples = 200;
 };
 
 /// Settings of Cartesian straight-line motions.
@@ -50,7 +57,7 @@ struct ArmPlanResult {
   MotionStatus status = MotionStatus::kPlanningFailed;
   JointPath path;
   std::string detail;               ///< human-readable reason on failure
-  bool start_in_collision = false;  ///< failed because the start state collides
+  bool start_in_collision = false;  ///< the start state collides (failed, or escaped from)
   bool straight_line = false;
   unsigned iterations = 0;  ///< RRTConnect iterations used
   std::size_t checks = 0;   ///< validity checks spent
@@ -83,6 +90,9 @@ class ArmPlanner {
 
  private:
   bool valid_state(int arm, const Eigen::VectorXd& q, bool split, double margin);
+  /// A collision-free state near `start` (see ArmPlannerOptions::start_escape_radius).
+  std::optional<Eigen::VectorXd> escape_start(int arm, const Eigen::VectorXd& start,
+                                              const ArmPlannerOptions& options);
 
   PlanningScene& scene_;
   IkSolver ik_;

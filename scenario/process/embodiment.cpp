@@ -132,7 +132,7 @@ Outcome Embodiment::reach_joints(int arm, const Eigen::VectorXd& q, const std::s
   options.seed = next_seed();
   const Eigen::VectorXd start = robot().arm_positions(data(), arm);
   planner::ArmPlanResult plan = arm_planner_.plan_to_joints(arm, start, q, options);
-  if (plan.start_in_collision) {
+  if (plan.status != MotionStatus::kSuccess && plan.start_in_collision) {
     const std::vector<std::string> loose = loose_objects_touching();
     if (!loose.empty()) {
       auto scope = scene_.without_objects(loose);

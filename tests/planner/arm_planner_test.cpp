@@ -204,3 +204,43 @@ TEST_CASE("planner: with the work-space split each arm stays on its side", "[arm
   }
   (void)m;
 }
+
+TEST_CASE(
+    "planner: an arm resting against furniture moves clear of it first, one deep in it does not",
+    "[arm]") {
+  CounterScene s;
+  // Physics leaves fingers pressed a little into a surface (a door swung against the arm, a
+  // put-down that pushed); planning from there must still get the arm back to its park pose.
+  IkSolver& ik = s.planner.ik();
+  auto arm_at = [&](double y, double z) {
+    const IkResult r = ik.solve(0, make_pose_rpy(Eigen::Vector3d(0.0, y, z), 0, 0, -M_PI / 2),
+                                s.park(0), testing::unchecked_ik());
+    REQUIRE(r.success);
+    return r.q;
+  };
+  const Eigen::VectorXd pressed = arm_at(-2.42, 0.895);
+  const double padding = s.scene.set_padding(0.0);
+  s.scene.set_arm(0, pressed);
+  const auto hits = s.scene.collisions();
+  s.scene.set_padding(padding);
+  s.scene.sync(s.data.get());
+  REQUIRE(!hits.empty());  // really touching the counter
+  CHECK_THAT(hits.front().body2, Catch::Contains("counter"));
+
+  const ArmPlanResult r = s.planner.plan_to_joints(0, pressed, s.park(0));
+  INFO(r.detail);
+  REQUIRE(r.status == MotionStatus::kSuccess);
+  CHECK(r.path.waypoints.front() == pressed);  // the path begins where the arm really is
+  CHECK(r.path.waypoints.back().isApprox(s.park(0)));
+  // The step clear of the counter is small; after it the path is collision-free.
+  const double step = (r.path.waypoints.at(1) - pressed).cwiseAbs().maxCoeff();
+  CHECK(step <= ArmPlannerOptions{}.start_escape_radius + 1e-9);
+  JointPath rest{0, {r.path.waypoints.begin() + 1, r.path.waypoints.end()}};
+  CHECK(s.planner.first_invalid_segment(rest, planner_step(s.scene, 0) / 10.0) == -1);
+
+  // A hand deep inside the counter is no start to plan from.
+  const ArmPlanResult deep = s.planner.plan_to_joints(0, arm_at(-2.55, 0.80), s.park(0));
+  CHECK(deep.status == MotionStatus::kPlanningFailed);
+  CHECK(deep.start_in_collision);
+  CHECK_THAT(deep.detail, Catch::Contains("start state in collision"));
+}
