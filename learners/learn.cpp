@@ -5,6 +5,7 @@
 
 #include "autoexp/build_info.h"
 #include "learners/failure_strategies.h"
+#include "learners/failure_taxonomy_learning.h"
 #include "learners/generalized_task_tree.h"
 #include "learners/model_version.h"
 #include "learners/pddl_domain.h"
@@ -71,6 +72,15 @@ nlohmann::json learn_models(const LearnOptions& options) {
   // Learned failure handling.
   const FailureStrategies strategies = learn_failure_strategies(set);
   out.write_json("failure_strategies.json", failure_strategies_json(strategies));
+  // ... and mapped onto the failure taxonomy, which the plans load (scenario/plans/episode.cpp).
+  const nlohmann::json taxonomy = learn_failure_taxonomy(set);
+  out.write_json("failure_taxonomy.json", taxonomy);
+  std::int64_t mapped = 0, escalations = 0;
+  for (const auto& n : taxonomy.at("nodes")) {
+    if (n.at("strategy").is_null()) continue;
+    ++mapped;
+    if (n.at("strategy") == "escalate") ++escalations;
+  }
 
   // Prototypical experience with its ranked paths.
   const PrototypicalExperience pe = PrototypicalExperience::build(set);
@@ -111,6 +121,9 @@ nlohmann::json learn_models(const LearnOptions& options) {
                                {"residence_searches", searches},
                                {"costmaps", costmaps.costmaps.size()},
                                {"strategy_keys", strategies.size()},
+                               {"taxonomy_nodes", taxonomy.at("nodes").size()},
+                               {"taxonomy_mapped_strategies", mapped},
+                               {"taxonomy_escalations", escalations},
                                {"pe_optional_nodes", pe.optional_count()},
                                {"pe_paths", pe.paths().size()},
                                {"pddl_actions", domain.actions.size()},

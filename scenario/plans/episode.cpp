@@ -207,6 +207,7 @@ EpisodeResult run_episode(const EpisodeOptions& options) {
   if (!options.models.empty() && std::filesystem::exists(taxonomy_file)) {
     try {
       taxonomy = FailureTaxonomy::load(taxonomy_file);
+      taxonomy.clear_counts();  // the learned mappings; the counts are the archive's
     } catch (const TaxonomyError& e) {
       throw EpisodeInputError(e.what());
     }

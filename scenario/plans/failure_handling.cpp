@@ -18,10 +18,16 @@ std::optional<std::string> HandlingScope::caught(const PlanFailure& failure) {
   frame_.caught(failure);
   FailureTaxonomy& taxonomy = frame_.runtime().taxonomy();
   const std::string failed = failure.via().empty() ? owner_ : failure.via();
-  pending_node_ = taxonomy.observe(owner_, failed, failure.failure_class(), failure.details());
+  const int node = taxonomy.observe(owner_, failed, failure.failure_class(), failure.details());
+  // The retry after the last strategy failed the same way: that strategy repeated the failure.
+  if (node == pending_node_ && !pending_strategy_.empty())
+    taxonomy.record_repeat(node, pending_strategy_);
+  pending_node_ = node;
   pending_strategy_.clear();
   frame_.annotate(recorder::ParameterKind::kAnnotation, "taxonomy-node", pending_node_);
-  return taxonomy.strategy_for(pending_node_);
+  std::optional<std::string> mapped = taxonomy.strategy_for(pending_node_);
+  if (mapped) frame_.annotate(recorder::ParameterKind::kAnnotation, "taxonomy-strategy", *mapped);
+  return mapped;
 }
 
 void HandlingScope::handling(const PlanFailure& failure, const std::string& strategy) {

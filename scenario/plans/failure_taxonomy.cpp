@@ -101,6 +101,12 @@ void FailureTaxonomy::record_recovery(int node, const std::string& strategy) {
   }
 }
 
+void FailureTaxonomy::record_repeat(int node, const std::string& strategy) {
+  for (int n = node; n >= 0; n = nodes_.at(static_cast<std::size_t>(n)).parent) {
+    nodes_[static_cast<std::size_t>(n)].strategies[strategy].repeated++;
+  }
+}
+
 int FailureTaxonomy::find(const std::string& parent_task, const std::string& failed_task,
                           const std::string& failure_class, const nlohmann::json& details) const {
   int n = lookup(0, "parent-task", parent_task);
@@ -127,6 +133,7 @@ void FailureTaxonomy::merge(const FailureTaxonomy& other) {
     for (const auto& [name, stats] : on.strategies) {
       n.strategies[name].tried += stats.tried;
       n.strategies[name].recovered += stats.recovered;
+      n.strategies[name].repeated += stats.repeated;
     }
   }
 }
@@ -136,7 +143,7 @@ nlohmann::json FailureTaxonomy::to_json() const {
   for (const auto& n : nodes_) {
     nlohmann::json strategies = nlohmann::json::object();
     for (const auto& [name, s] : n.strategies) {
-      strategies[name] = {{"tried", s.tried}, {"recovered", s.recovered}};
+      strategies[name] = {{"tried", s.tried}, {"recovered", s.recovered}, {"repeated", s.repeated}};
     }
     nodes.push_back({{"id", n.id},
                      {"parent", n.parent},
@@ -147,6 +154,13 @@ nlohmann::json FailureTaxonomy::to_json() const {
                      {"strategies", strategies}});
   }
   return {{"format", kFormat}, {"version", 1}, {"nodes", nodes}};
+}
+
+void FailureTaxonomy::clear_counts() {
+  for (auto& n : nodes_) {
+    n.occurrences = 0;
+    n.strategies.clear();
+  }
 }
 
 FailureTaxonomy FailureTaxonomy::from_json(const nlohmann::json& json) {
@@ -214,7 +228,10 @@ FailureTaxonomy FailureTaxonomy::from_json(const nlohmann::json& json) {
             !stats.value("recovered", nlohmann::json()).is_number_integer()) {
           fail(sp, "expected {\"tried\": integer, \"recovered\": integer}");
         }
-        n.strategies[name] = {stats.at("tried").get<long>(), stats.at("recovered").get<long>()};
+        const auto repeated = stats.value("repeated", nlohmann::json(0));
+        if (!repeated.is_number_integer()) fail(sp + ".repeated", "expected an integer");
+        n.strategies[name] = {stats.at("tried").get<long>(), stats.at("recovered").get<long>(),
+                              repeated.get<long>()};
       }
     }
     if (i > 0) {

@@ -24,10 +24,12 @@ class TaxonomyError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// How often a strategy was tried at a node and how often the retried task then succeeded.
+/// How often a strategy was tried at a node, how often the retried task then succeeded, and
+/// how often the retry failed again at the same node (the strategy repeated the failure).
 struct StrategyStats {
   long tried = 0;
   long recovered = 0;
+  long repeated = 0;
 };
 
 /// One node. Levels from the root: "parent-task", "failed-task", "failure", "details".
@@ -64,6 +66,11 @@ class FailureTaxonomy {
   void record_try(int node, const std::string& strategy);
   /// Counts that the task retried after `strategy` at `node` then succeeded.
   void record_recovery(int node, const std::string& strategy);
+  /// Counts that the task retried after `strategy` at `node` failed at `node` again.
+  void record_repeat(int node, const std::string& strategy);
+  /// Zeroes every node's counts, keeping nodes and mapped strategies: an episode that starts
+  /// from a learned taxonomy records only what it saw itself.
+  void clear_counts();
 
   /// The node of a path, or -1. Empty trailing parts stop the walk early.
   int find(const std::string& parent_task, const std::string& failed_task = {},
@@ -76,7 +83,7 @@ class FailureTaxonomy {
 
   /// {"format": "autoexp-failure-taxonomy", "version": 1, "nodes": [{"id", "parent",
   /// "level", "value", "strategy" (null or name), "occurrences", "strategies":
-  /// {name: {"tried", "recovered"}}}]} with nodes in id order.
+  /// {name: {"tried", "recovered", "repeated"}}}]} with nodes in id order.
   nlohmann::json to_json() const;
   /// Inverse of to_json; throws TaxonomyError naming the JSON path ("nodes[3].parent") and
   /// what was expected.

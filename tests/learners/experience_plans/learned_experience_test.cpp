@@ -4,9 +4,11 @@
 // the expectation model — and load_experience_models reads it.
 #include <catch2/catch.hpp>
 
+#include "learners/failure_taxonomy_learning.h"
 #include "learners/learn.h"
 #include "learners/model_file.h"
 #include "scenario/plans/decision_sources.h"
+#include "scenario/plans/failure_taxonomy.h"
 #include "scenario/plans/learned_experience.h"
 #include "tests/learners/experience/experience_archives.h"
 
@@ -90,4 +92,32 @@ TEST_CASE("load_experience_models reads a model version and reports bad ones") {
   std::filesystem::create_directories(empty / "v0");
   CHECK_THROWS_WITH(load_experience_models(empty / "v0"), Catch::Contains("manifest.json"));
   CHECK_THROWS_AS(load_experience_models(empty / "missing"), std::runtime_error);
+}
+
+TEST_CASE("the learned failure taxonomy loads into the plans and maps its strategies") {
+  // Two episodes in which looking again at the sink never found the cup (7 tries).
+  FailureTaxonomy recorded;
+  const nlohmann::json details{{"location", "sink_area"}, {"object-type", "cup"}};
+  const int leaf =
+      recorded.observe("InspectingLocation", "PerceivingObjects", "ObjectNotFound", details);
+  for (int i = 0; i < 7; ++i) {
+    recorded.record_try(leaf, "look-again");
+    recorded.record_repeat(leaf, "look-again");
+  }
+  learners::ExperienceSet set;
+  for (int e = 1; e <= 2; ++e) {
+    set.episodes.push_back({});
+    set.episodes.back().em_episode_id = e;
+    autoexp::recorder::EpisodeData m;
+    m.metadata.emplace_back("failure-taxonomy", recorded.to_json().dump());
+    set.memories.push_back(std::move(m));
+  }
+  const FailureTaxonomy learned = FailureTaxonomy::from_json(learners::learn_failure_taxonomy(set));
+  const int node =
+      learned.find("InspectingLocation", "PerceivingObjects", "ObjectNotFound", details);
+  REQUIRE(node > 0);
+  CHECK(learned.strategy_for(node) == "escalate");
+  CHECK(learned.node(node).strategies.at("look-again").tried == 14);
+  // Elsewhere the plan's own handlers decide.
+  CHECK_FALSE(learned.strategy_for(learned.find("InspectingLocation", "PerceivingObjects")));
 }

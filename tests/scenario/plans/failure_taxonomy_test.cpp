@@ -42,6 +42,21 @@ TEST_CASE("taxonomy: a strategy is looked up at the node, else at its parents", 
   CHECK(t.node(0).strategies.at("next-location").recovered == 1);
 }
 
+TEST_CASE("taxonomy: cleared counts keep the nodes and their strategies", "[taxonomy]") {
+  FailureTaxonomy t;
+  const int leaf = t.observe("InspectingLocation", "PerceivingObjects", "ObjectNotFound",
+                             {{"location", "sink_area"}, {"object-type", "cup"}});
+  t.set_strategy(leaf, "escalate");
+  t.record_try(leaf, "look-again");
+  t.clear_counts();
+  CHECK(t.nodes().size() == 5);
+  CHECK(t.strategy_for(leaf) == "escalate");
+  for (const auto& n : t.nodes()) {
+    CHECK(n.occurrences == 0);
+    CHECK(n.strategies.empty());
+  }
+}
+
 TEST_CASE("taxonomy: JSON round trip, merge, and errors naming the field", "[taxonomy]") {
   FailureTaxonomy t;
   const int leaf = t.observe("PlacingAnObject", "PuttingDownAnObject", "NoPlacementPose",

@@ -192,6 +192,14 @@ TEST_CASE("plans: a strategy mapped in the taxonomy picks the handler, or escala
                             }};
   parent();
   CHECK(used == std::vector<std::string>{"first", "first"});
+  // Two tries; after the first the retry failed the same way again, after the second it
+  // succeeded.
+  const auto& stats = runtime.taxonomy()
+                          .node(runtime.taxonomy().find("Parent", "Grasping", "ManipulationFailed"))
+                          .strategies.at("first");
+  CHECK(stats.tried == 2);
+  CHECK(stats.repeated == 1);
+  CHECK(stats.recovered == 1);
   // Map "second" onto the failure-class node: its details node inherits it.
   used.clear();
   runtime.taxonomy().set_strategy(
