@@ -96,6 +96,7 @@ ArmPlanResult ArmPlanner::plan_to_joints(int arm, const Eigen::VectorXd& start,
     scene_.set_arm(arm, q);
     result.detail = fmt::format("{} state in collision: {}", which, describe_collision(scene_));
     result.start_in_collision = std::string_view(which) == "start";
+    result.goal_in_collision = std::string_view(which) == "goal";
     return false;
   };
   std::optional<Eigen::VectorXd> escaped;

@@ -58,6 +58,7 @@ struct ArmPlanResult {
   JointPath path;
   std::string detail;               ///< human-readable reason on failure
   bool start_in_collision = false;  ///< the start state collides (failed, or escaped from)
+  bool goal_in_collision = false;   ///< failed because the goal state collides
   bool straight_line = false;
   unsigned iterations = 0;  ///< RRTConnect iterations used
   std::size_t checks = 0;   ///< validity checks spent

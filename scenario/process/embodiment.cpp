@@ -132,8 +132,11 @@ Outcome Embodiment::reach_joints(int arm, const Eigen::VectorXd& q, const std::s
   options.seed = next_seed();
   const Eigen::VectorXd start = robot().arm_positions(data(), arm);
   planner::ArmPlanResult plan = arm_planner_.plan_to_joints(arm, start, q, options);
-  if (plan.status != MotionStatus::kSuccess && plan.start_in_collision) {
-    const std::vector<std::string> loose = loose_objects_touching();
+  // An object resting against the arm or lying on the robot is pushed aside, not planned
+  // around: re-plan without it.
+  if (plan.status != MotionStatus::kSuccess &&
+      (plan.start_in_collision || plan.goal_in_collision)) {
+    const std::vector<std::string> loose = loose_objects_on_robot();
     if (!loose.empty()) {
       auto scope = scene_.without_objects(loose);
       plan = arm_planner_.plan_to_joints(arm, start, q, options);
@@ -142,11 +145,35 @@ Outcome Embodiment::reach_joints(int arm, const Eigen::VectorXd& q, const std::s
   return execute_arm(o, plan);
 }
 
-std::vector<std::string> Embodiment::loose_objects_touching() {
-  // From the simulation's contacts (the planning scene's own checks would move its state).
+std::vector<std::string> Embodiment::loose_objects_on_robot() {
+  // From the simulation's contacts and poses (the planning scene's own checks would move its
+  // state).
   std::vector<std::string> loose;
   const mjModel* m = model();
   const mjData* d = data();
+  // Over the base: inside the horizontal outline of one of the base link's collision boxes.
+  const int base = robot().root_body();
+  auto over_base = [&](const double* p) {
+    for (int g = m->body_geomadr[base]; g < m->body_geomadr[base] + m->body_geomnum[base]; ++g) {
+      if (m->geom_type[g] != mjGEOM_BOX || m->geom_contype[g] == 0) continue;
+      const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> rot(d->geom_xmat +
+                                                                               9 * g);
+      const Eigen::Vector3d local =
+          rot.transpose() *
+          (Eigen::Vector3d(p[0], p[1], p[2]) -
+           Eigen::Vector3d(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]));
+      const mjtNum* size = m->geom_size + 3 * g;
+      if (std::abs(local.x()) <= size[0] && std::abs(local.y()) <= size[1] && local.z() >= 0.0)
+        return true;
+    }
+    return false;
+  };
+  for (int b = 1; b < m->nbody; ++b) {
+    if (m->body_rootid[b] != b || robot().is_robot_body(b)) continue;
+    const char* name = mj_id2name(m, mjOBJ_BODY, b);
+    if (!name || !scene_.is_registered(name) || scene_.attached_arm(name)) continue;
+    if (over_base(d->xpos + 3 * b)) loose.emplace_back(name);
+  }
   for (int i = 0; i < d->ncon; ++i) {
     const int b1 = m->geom_bodyid[d->contact[i].geom1];
     const int b2 = m->geom_bodyid[d->contact[i].geom2];

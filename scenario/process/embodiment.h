@@ -182,8 +182,9 @@ class Embodiment {
     std::unique_ptr<InHandMonitor> monitor;
   };
   Outcome execute_arm(Outcome outcome, const planner::ArmPlanResult& plan);
-  /// Registered objects, not held, that the robot touches in the simulation now.
-  std::vector<std::string> loose_objects_touching();
+  /// Registered objects, not held, that the robot touches in the simulation now or that lie
+  /// over its base (dropped onto it: they ride along and would block every park pose).
+  std::vector<std::string> loose_objects_on_robot();
 
   ProcessConfig config_;
   planner::Controller controller_;

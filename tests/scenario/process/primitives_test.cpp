@@ -218,3 +218,34 @@ TEST_CASE("process: a loose object against the arm does not keep it from parking
   INFO(to_json(o).dump());
   CHECK(o.ok());
 }
+
+TEST_CASE("process: an object dropped onto the robot does not block the park pose", "[park]") {
+  testing::Kitchen k;
+  Embodiment& body = *k.body;
+  const int arm = body.arm("left");
+  // Where the parked left hand is, then the arm raised out of the way.
+  const int palm = mj_name2id(k.model.get(), mjOBJ_BODY, "l_gripper_palm_link");
+  const int palm_geom = k.model->body_geomadr[palm];
+  const Eigen::Vector3d parked_palm(k.data->geom_xpos[3 * palm_geom],
+                                    k.data->geom_xpos[3 * palm_geom + 1],
+                                    k.data->geom_xpos[3 * palm_geom + 2]);
+  Eigen::VectorXd away = body.robot().arm(arm).park;
+  away[0] += 0.6;  // shoulder pan: the arm out to the side
+  away[1] -= 0.3;  // shoulder lift: and up
+  REQUIRE(body.reach_joints(arm, away, "raise").ok());
+  // A spoon fell where the parked hand goes, on the robot's base (it rides along).
+  body.scene().register_object("spoon_0");
+  k.place("spoon_0", autoexp::planner::make_pose(parked_palm, Eigen::Quaterniond::Identity()));
+  {
+    autoexp::planner::PlanningScene::StateScope keep(body.scene());
+    body.scene().set_arm(arm, body.robot().arm(arm).park);
+    const double padding = body.scene().set_padding(0.0);
+    bool blocks = false;
+    for (const auto& c : body.scene().collisions()) blocks = blocks || c.body2 == "spoon_0";
+    body.scene().set_padding(padding);
+    REQUIRE(blocks);  // the park pose goes through it
+  }
+  const Outcome o = body.park(arm);
+  INFO(to_json(o).dump());
+  CHECK(o.ok());
+}
