@@ -136,13 +136,31 @@ Outcome Embodiment::reach_joints(int arm, const Eigen::VectorXd& q, const std::s
   // around: re-plan without it.
   if (plan.status != MotionStatus::kSuccess &&
       (plan.start_in_collision || plan.goal_in_collision)) {
-    const std::vector<std::string> loose = loose_objects_on_robot();
+    std::vector<std::string> loose = loose_objects_on_robot();
+    // An object believed where the arm already is cannot be there (a stale pose).
+    if (plan.start_in_collision) {
+      for (const auto& name : registered_objects_colliding(arm, start))
+        if (std::find(loose.begin(), loose.end(), name) == loose.end()) loose.push_back(name);
+    }
     if (!loose.empty()) {
       auto scope = scene_.without_objects(loose);
       plan = arm_planner_.plan_to_joints(arm, start, q, options);
     }
   }
   return execute_arm(o, plan);
+}
+
+std::vector<std::string> Embodiment::registered_objects_colliding(int arm,
+                                                                  const Eigen::VectorXd& q) {
+  planner::PlanningScene::StateScope keep(scene_);
+  scene_.set_arm(arm, q);
+  std::vector<std::string> names;
+  for (const auto& c : scene_.collisions()) {
+    const std::string& other = c.body2;
+    if (!scene_.is_registered(other) || scene_.attached_arm(other)) continue;
+    if (std::find(names.begin(), names.end(), other) == names.end()) names.push_back(other);
+  }
+  return names;
 }
 
 std::vector<std::string> Embodiment::loose_objects_on_robot() {

@@ -185,6 +185,8 @@ class Embodiment {
   /// Registered objects, not held, that the robot touches in the simulation now or that lie
   /// over its base (dropped onto it: they ride along and would block every park pose).
   std::vector<std::string> loose_objects_on_robot();
+  /// Registered objects, not held, that arm `arm` at `q` collides with in the planning scene.
+  std::vector<std::string> registered_objects_colliding(int arm, const Eigen::VectorXd& q);
 
   ProcessConfig config_;
   planner::Controller controller_;

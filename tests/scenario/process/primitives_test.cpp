@@ -249,3 +249,31 @@ TEST_CASE("process: an object dropped onto the robot does not block the park pos
   INFO(to_json(o).dump());
   CHECK(o.ok());
 }
+
+TEST_CASE("process: an object believed where the arm already is does not keep it from moving",
+          "[park]") {
+  testing::Kitchen k;
+  Embodiment& body = *k.body;
+  const int arm = body.arm("left");
+  // The planning scene believes a spoon through the parked left upper arm (a stale pose: the
+  // real spoon is in its drawer). The arm is physically there, so the spoon is not.
+  body.scene().register_object("spoon_0");
+  const int upper_arm = mj_name2id(k.model.get(), mjOBJ_BODY, "l_upper_arm_roll_link");
+  const int g = k.model->body_geomadr[upper_arm];
+  const Eigen::Vector3d inside(k.data->geom_xpos[3 * g], k.data->geom_xpos[3 * g + 1],
+                               k.data->geom_xpos[3 * g + 2]);
+  body.scene().add_object("spoon_0",
+                          autoexp::planner::make_pose(inside, Eigen::Quaterniond::Identity()));
+  {
+    body.sync();
+    bool overlaps = false;
+    for (const auto& c : body.scene().collisions()) overlaps = overlaps || c.body2 == "spoon_0";
+    REQUIRE(overlaps);
+  }
+  Eigen::VectorXd away = body.robot().arm(arm).park;
+  away[0] += 0.6;
+  away[1] -= 0.3;
+  const Outcome o = body.reach_joints(arm, away, "raise");
+  INFO(to_json(o).dump());
+  CHECK(o.ok());
+}
