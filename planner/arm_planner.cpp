@@ -103,6 +103,14 @@ ArmPlanResult ArmPlanner::plan_to_joints(int arm, const Eigen::VectorXd& start,
   auto check_start = [&]() -> bool {
     if (check_endpoint(start, "start")) return true;
     escaped = escape_start(arm, start, options);
+    // Wedged in (a hand in a half-open dishwasher): every nearby state is within the padding.
+    // Leave to a state that touches nothing and plan on with the padding relaxed to zero, as
+    // for a start that only violates the padding.
+    if (!escaped && scene_.config().padding > 0.0) {
+      const double saved = scene_.set_padding(0.0);
+      escaped = escape_start(arm, start, options);
+      if (!escaped) scene_.set_padding(saved);
+    }
     if (!escaped) return false;
     result.detail.clear();
     return true;

@@ -238,6 +238,15 @@ TEST_CASE(
   JointPath rest{0, {r.path.waypoints.begin() + 1, r.path.waypoints.end()}};
   CHECK(s.planner.first_invalid_segment(rest, planner_step(s.scene, 0) / 10.0) == -1);
 
+  // Allowed only a short step, the arm cannot get a padding's width clear of the counter; it
+  // steps to a state that touches nothing and plans on from there.
+  ArmPlannerOptions tiny_step;
+  tiny_step.start_escape_radius = 0.05;
+  const ArmPlanResult wedged = s.planner.plan_to_joints(0, pressed, s.park(0), tiny_step);
+  INFO(wedged.detail);
+  CHECK(wedged.status == MotionStatus::kSuccess);
+  CHECK(s.scene.config().padding == padding);  // restored after the query
+
   // A hand deep inside the counter is no start to plan from.
   const ArmPlanResult deep = s.planner.plan_to_joints(0, arm_at(-2.55, 0.80), s.park(0));
   CHECK(deep.status == MotionStatus::kPlanningFailed);
