@@ -109,7 +109,7 @@ void retract_empty_arms() {
     if (!r.body().held_object(a).empty()) continue;
     const planner::RobotModel& model = r.body().robot();
     if ((model.arm_positions(r.body().data(), a) - model.arm(a).park).cwiseAbs().maxCoeff() <
-        0.05) {
+        r.body().config().park_tolerance) {
       continue;  // parked
     }
     with_failure_handling(

@@ -90,7 +90,8 @@ planner::Monitor Embodiment::transport_monitor() {
   };
 }
 
-Outcome Embodiment::execute_arm(Outcome outcome, const planner::ArmPlanResult& plan) {
+Outcome Embodiment::execute_arm(Outcome outcome, const planner::ArmPlanResult& plan,
+                                const planner::TrackingOptions& tracking) {
   outcome.motion = plan.status;
   if (plan.status != MotionStatus::kSuccess) {
     outcome.failure = manipulation_failure(plan.status);
@@ -101,7 +102,7 @@ Outcome Embodiment::execute_arm(Outcome outcome, const planner::ArmPlanResult& p
   const auto trajectory =
       planner::Trajectory::from_path(plan.path.waypoints, a.max_velocity, a.max_acceleration);
   const auto result =
-      controller_.follow_arm(plan.path.arm, trajectory, config_.arm_tracking, transport_monitor());
+      controller_.follow_arm(plan.path.arm, trajectory, tracking, transport_monitor());
   outcome.motion = result.status;
   if (result.aborted) {
     outcome.failure = Failure::kObjectLost;
@@ -126,6 +127,11 @@ Outcome Embodiment::reach(int arm, const Pose& tcp, const std::string& primitive
 }
 
 Outcome Embodiment::reach_joints(int arm, const Eigen::VectorXd& q, const std::string& primitive) {
+  return move_to_joints(arm, q, primitive, config_.arm_tracking);
+}
+
+Outcome Embodiment::move_to_joints(int arm, const Eigen::VectorXd& q, const std::string& primitive,
+                                   const planner::TrackingOptions& tracking) {
   Outcome o = begin(primitive, arm, held_object(arm));
   sync();
   planner::ArmPlannerOptions options = config_.arm_planning;
@@ -147,7 +153,7 @@ Outcome Embodiment::reach_joints(int arm, const Eigen::VectorXd& q, const std::s
       plan = arm_planner_.plan_to_joints(arm, start, q, options);
     }
   }
-  return execute_arm(o, plan);
+  return execute_arm(o, plan, tracking);
 }
 
 std::vector<std::string> Embodiment::registered_objects_colliding(int arm,
@@ -217,7 +223,11 @@ Outcome Embodiment::move_linear(int arm, const Pose& tcp, const std::string& pri
   return execute_arm(o, arm_planner_.plan_linear(arm, start, tcp, options, config_.ik));
 }
 
-Outcome Embodiment::park(int arm) { return reach_joints(arm, robot().arm(arm).park, "park"); }
+Outcome Embodiment::park(int arm) {
+  planner::TrackingOptions tracking = config_.arm_tracking;
+  tracking.settle_angular = std::max(tracking.settle_angular, config_.park_tolerance);
+  return move_to_joints(arm, robot().arm(arm).park, "park", tracking);
+}
 
 Pose Embodiment::carry_pose(int arm) {
   sync();
@@ -274,14 +284,52 @@ bool Embodiment::escape_contact() {
   return false;
 }
 
+bool Embodiment::step_away_to_park(int arm) {
+  sync();
+  const planner::BasePose start = robot().base_pose(data());
+  const Eigen::VectorXd q = robot().arm_positions(data(), arm);
+  const Eigen::VectorXd& park = robot().arm(arm).park;
+  planner::PlanningScene::StateScope keep(scene_);
+  auto loose = scene_.without_objects(loose_objects_on_robot());
+  auto focus = scene_.focus_arm(arm);
+  auto arm_free_at = [&](const planner::BasePose& base, const Eigen::VectorXd& joints) {
+    scene_.set_base(base);
+    scene_.set_arm(arm, joints);
+    return !scene_.in_collision();
+  };
+  if (arm_free_at(start, park)) return false;  // nothing in the way of the park pose
+  const double c = std::cos(start.yaw), s = std::sin(start.yaw);
+  for (const double step : {0.1, 0.2, 0.3}) {
+    for (const auto& [fx, fy] : std::vector<std::pair<double, double>>{
+             {-1, 0}, {-0.7, 0.7}, {-0.7, -0.7}, {0, 1}, {0, -1}, {1, 0}}) {
+      const planner::BasePose to{start.x + step * (c * fx - s * fy),
+                                 start.y + step * (s * fx + c * fy), start.yaw};
+      const planner::BasePose half{(start.x + to.x) / 2, (start.y + to.y) / 2, start.yaw};
+      if (base_planner_->blocked(to, 0.0) || !arm_free_at(half, q) || !arm_free_at(to, q) ||
+          !arm_free_at(to, park))
+        continue;
+      const planner::BaseConfig& b = robot().config().base;
+      const auto trajectory = planner::Trajectory::from_path(
+          {Eigen::Vector3d(start.x, start.y, start.yaw), Eigen::Vector3d(to.x, to.y, to.yaw)},
+          Eigen::Vector3d(0.5 * b.max_speed, 0.5 * b.max_speed, b.max_yaw_rate),
+          Eigen::Vector3d(b.max_acceleration, b.max_acceleration, b.max_yaw_acceleration));
+      controller_.follow_base(trajectory, config_.base_tracking, transport_monitor());
+      return true;
+    }
+  }
+  return false;
+}
+
 Outcome Embodiment::navigate(const planner::BasePose& goal) {
   Outcome o = begin("navigate", -1, "");
   o.pose = planner::make_pose_rpy(Eigen::Vector3d(goal.x, goal.y, 0.0), 0.0, 0.0, goal.yaw);
   // Arms that hold nothing go to their park pose first (the footprint the base plans for).
   for (int a = 0; a < robot().arm_count(); ++a) {
     if (!held_object(a).empty()) continue;
-    if ((robot().arm_positions(data(), a) - robot().arm(a).park).cwiseAbs().maxCoeff() < 0.02)
+    if ((robot().arm_positions(data(), a) - robot().arm(a).park).cwiseAbs().maxCoeff() <
+        config_.park_tolerance)
       continue;
+    step_away_to_park(a);
     Outcome parked = park(a);
     if (!parked.ok()) {
       o.failure = parked.failure;

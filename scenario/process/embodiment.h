@@ -47,8 +47,12 @@ struct ProcessConfig {
   double slip_distance = 0.02;  ///< in-hand displacement that counts as lost
   double slip_angle = 0.25;
   double placement_tolerance = 0.02;  ///< put-down pose error that still counts as placed
-  double head_speed = 1.0;            ///< rad/s
-  double torso_speed = 0.05;          ///< m/s
+  /// Largest joint error (rad) of an arm that counts as parked: navigation does not re-park it,
+  /// and a park motion that ends this close succeeds although it did not settle at the
+  /// tracking tolerance (a hand resting against a door keeps it a degree off).
+  double park_tolerance = 0.035;
+  double head_speed = 1.0;    ///< rad/s
+  double torso_speed = 0.05;  ///< m/s
 };
 
 /// The robot's embodiment in one simulation. Owns the planning scene (its own model copy),
@@ -164,6 +168,10 @@ class Embodiment {
   /// Moves the base a few centimetres straight out of contact with whatever it touches (no
   /// collision checks on the way); true when it stands free afterwards.
   bool escape_contact();
+  /// Where arm `arm`'s park pose would go through furniture (an open drawer beside the robot),
+  /// drives the base a short step to where both the arm as it is and parked are free. True if
+  /// the base moved.
+  bool step_away_to_park(int arm);
   /// A fresh seed for the next motion query (deterministic sequence per embodiment).
   std::uint64_t next_seed();
   /// Starts / ends (and logs) the outcome of a primitive built outside this class.
@@ -181,7 +189,14 @@ class Embodiment {
     int body = -1;
     std::unique_ptr<InHandMonitor> monitor;
   };
-  Outcome execute_arm(Outcome outcome, const planner::ArmPlanResult& plan);
+  Outcome execute_arm(Outcome outcome, const planner::ArmPlanResult& plan,
+                      const planner::TrackingOptions& tracking);
+  Outcome execute_arm(Outcome outcome, const planner::ArmPlanResult& plan) {
+    return execute_arm(std::move(outcome), plan, config_.arm_tracking);
+  }
+  /// reach_joints, tracked with `tracking`.
+  Outcome move_to_joints(int arm, const Eigen::VectorXd& q, const std::string& primitive,
+                         const planner::TrackingOptions& tracking);
   /// Registered objects, not held, that the robot touches in the simulation now or that lie
   /// over its base (dropped onto it: they ride along and would block every park pose).
   std::vector<std::string> loose_objects_on_robot();

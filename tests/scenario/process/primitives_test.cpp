@@ -2,6 +2,8 @@
 // class, look, the failure classes of reach and enclose, in-hand monitoring, JSON outcomes.
 #include <catch2/catch.hpp>
 
+#include <optional>
+
 #include "kitchen_fixture.h"
 #include "scenario/process/grasp_choice.h"
 #include "scenario/process/grasp_fixation.h"
@@ -276,4 +278,74 @@ TEST_CASE("process: an object believed where the arm already is does not keep it
   const Outcome o = body.reach_joints(arm, away, "raise");
   INFO(to_json(o).dump());
   CHECK(o.ok());
+}
+
+TEST_CASE("process: an arm held a degree off its park pose counts as parked", "[park]") {
+  testing::Kitchen k;
+  Embodiment& body = *k.body;
+  const int arm = body.arm("left");
+  Eigen::VectorXd raised = body.robot().arm(arm).park;
+  raised[5] -= 0.5;  // wrist flex
+  REQUIRE(body.reach_joints(arm, raised, "raise").ok());
+  // Something holds the wrist 0.02 rad short of its park angle (as a door the hand rests
+  // against): in the simulation its range ends there (the planning scene does not know).
+  const int wrist = mj_name2id(k.model.get(), mjOBJ_JOINT, "l_wrist_flex_joint");
+  k.model->jnt_range[2 * wrist + 1] = body.robot().arm(arm).park[5] - 0.02;
+  const Outcome parked = body.park(arm);
+  INFO(to_json(parked).dump());
+  CHECK(parked.ok());
+  const double off =
+      std::abs(k.data->qpos[k.model->jnt_qposadr[wrist]] - body.robot().arm(arm).park[5]);
+  CHECK(off > body.config().arm_tracking.settle_angular);
+  CHECK(off < body.config().park_tolerance);
+  // Driving does not try to park it again.
+  const std::size_t motions = body.log().size();
+  REQUIRE(body.navigate({0.3, 0.0, 0.0}).ok());
+  for (std::size_t i = motions; i < body.log().size(); ++i)
+    CHECK(body.log()[i].primitive != "park");
+}
+
+TEST_CASE("process: a robot whose park pose would go through an open drawer steps away to park",
+          "[park][navigate]") {
+  testing::Kitchen k;
+  Embodiment& body = *k.body;
+  const int arm = body.arm("left");
+  const BasePose home = body.robot().base_pose(k.data.get());
+  const int drawer = mj_name2id(k.model.get(), mjOBJ_JOINT, "island_drawer_left_joint");
+  k.data->qpos[k.model->jnt_qposadr[drawer]] = 0.45;  // pulled out over the floor
+  mj_forward(k.model.get(), k.data.get());
+  body.sync();
+  // A stand beside the open drawer (the base fits under it) where the arm, raised, is free but
+  // parked would go through the drawer, as after working in it.
+  Eigen::VectorXd raised(7);
+  raised << 0.0, -0.5, 0.0, -2.0, 0.0, -0.5, 0.0;  // upper arm raised, forearm folded
+  REQUIRE(body.reach_joints(arm, raised, "raise").ok());
+  auto& scene = body.scene();
+  std::optional<BasePose> stand;
+  {
+    autoexp::planner::PlanningScene::StateScope keep(scene);
+    for (double x = -1.8; x <= -0.4 && !stand; x += 0.05)
+      for (double y = -0.3; y <= 0.6 && !stand; y += 0.05)
+        for (double yaw : {0.0, M_PI / 2, M_PI, -M_PI / 2}) {
+          scene.set_base({x, y, yaw});
+          scene.set_arm(arm, raised);
+          if (scene.in_collision()) continue;
+          scene.set_arm(arm, body.robot().arm(arm).park);
+          if (!scene.in_collision()) continue;
+          stand = BasePose{x, y, yaw};
+          break;
+        }
+  }
+  REQUIRE(stand);
+  const autoexp::planner::RobotModel& robot = body.robot();
+  k.data->qpos[robot.base_x().qpos] = stand->x;
+  k.data->qpos[robot.base_y().qpos] = stand->y;
+  k.data->qpos[robot.base_yaw().qpos] = stand->yaw;
+  body.controller().hold_base(*stand);
+  mj_forward(k.model.get(), k.data.get());
+  body.sync();
+  INFO("stand " << stand->x << ", " << stand->y << ", " << stand->yaw);
+  const Outcome there = body.navigate(home);
+  INFO(to_json(there).dump());
+  CHECK(there.ok());
 }
