@@ -112,8 +112,8 @@ locations:
   sink_area: {label: SinkArea, furniture: sink_counter, site: sink_area_surface, extent: [0.56, 0.255], clearance: 0.6}
   sink_counter_left: {label: CounterTop, furniture: sink_counter, site: sink_counter_left_surface, extent: [0.26, 0.255], clearance: 0.6}
   sink_counter_middle: {label: CounterTop, furniture: sink_counter, site: sink_counter_middle_surface, extent: [0.26, 0.255], clearance: 0.6}
-  island_left: {label: KitchenIsland, furniture: island, site: island_left_surface, extent: [0.36, 0.36], clearance: 0.6}
-  island_right: {label: KitchenIsland, furniture: island, site: island_right_surface, extent: [0.36, 0.36], clearance: 0.6}
+  island_left: {label: KitchenIsland, furniture: island, site: island_left_surface, extent: [0.36, 0.15], clearance: 0.6}
+  island_right: {label: KitchenIsland, furniture: island, site: island_right_surface, extent: [0.36, 0.15], clearance: 0.6}
   meal_table: {label: MealTable, furniture: meal_table, site: meal_table_surface, extent: [0.65, 0.35], clearance: 0.6}
   cupboard_bottom_shelf: {label: Cupboard, furniture: sink_counter, site: cupboard_bottom_shelf, extent: [0.26, 0.235], container: cupboard, clearance: 0.31}
   cupboard_top_shelf: {label: Cupboard, furniture: sink_counter, site: cupboard_top_shelf, extent: [0.26, 0.23], container: cupboard, clearance: 0.33}

@@ -8,7 +8,7 @@
      View it with: mujoco-simulate scenario/models/kitchen.xml -->
 <mujoco model="autoexp_kitchen">
   <compiler angle="radian"/>
-  <option timestep="0.002" integrator="Euler" cone="pyramidal" iterations="50" tolerance="1e-8"/>
+  <option timestep="0.004" integrator="Euler" cone="pyramidal" iterations="50" tolerance="1e-8"/>
   <size njmax="1000" nconmax="250"/>
   <visual>
     <global offwidth="1280" offheight="960" fovy="45"/>
@@ -217,7 +217,7 @@
       <geom name="island_0_plinth" type="box" pos="-1.1 -0.805 0.05" size="0.39 0.345 0.05" class="decor" rgba="0.55 0.56 0.58 1"/>
       <geom name="island_0_lower_front" type="box" pos="-1.1 -0.41 0.39" size="0.39 0.01 0.29" rgba="0.88 0.87 0.82 1"/>
       <geom name="island_0_panel" type="box" pos="-1.49 -0.695 0.49" size="0.01 0.295 0.39" class="decor" rgba="0.72 0.56 0.38 1"/>
-      <site name="island_left_surface" class="region" pos="-1.1 -0.8 0.92" size="0.36 0.36 0.002"/>
+      <site name="island_left_surface" class="region" pos="-1.1 -0.59 0.92" size="0.36 0.15 0.002"/>
       <body name="island_drawer_left" pos="-1.1 -0.4 0.7" childclass="articulated">
         <joint name="island_drawer_left_joint" type="slide" axis="0 1 0" range="0 0.450" damping="20" frictionloss="2" armature="1"/>
         <geom name="island_drawer_left_front" type="box" pos="0 0.01 0.08" size="0.39 0.01 0.08" rgba="0.88 0.87 0.82 1"/>
@@ -239,7 +239,7 @@
       <geom name="island_1_plinth" type="box" pos="-0.3 -0.805 0.05" size="0.39 0.345 0.05" class="decor" rgba="0.55 0.56 0.58 1"/>
       <geom name="island_1_lower_front" type="box" pos="-0.3 -0.41 0.39" size="0.39 0.01 0.29" rgba="0.88 0.87 0.82 1"/>
       <geom name="island_1_panel" type="box" pos="0.09 -0.695 0.49" size="0.01 0.295 0.39" class="decor" rgba="0.72 0.56 0.38 1"/>
-      <site name="island_right_surface" class="region" pos="-0.3 -0.8 0.92" size="0.36 0.36 0.002"/>
+      <site name="island_right_surface" class="region" pos="-0.3 -0.59 0.92" size="0.36 0.15 0.002"/>
       <body name="island_drawer_right" pos="-0.3 -0.4 0.7" childclass="articulated">
         <joint name="island_drawer_right_joint" type="slide" axis="0 1 0" range="0 0.450" damping="20" frictionloss="2" armature="1"/>
         <geom name="island_drawer_right_front" type="box" pos="0 0.01 0.08" size="0.39 0.01 0.08" rgba="0.88 0.87 0.82 1"/>

@@ -40,7 +40,7 @@
         <geom class="object_visual" type="cylinder" pos="0 0 0.0252" size="0.085 0.0003" rgba="0.84 0.84 0.82 1" />
       </body>
     </body>
-    <body name="bowl_0" pos="-0.3 -0.8 0.92" quat="0.995004 0 0 0.0998334">
+    <body name="bowl_0" pos="-0.3 -0.6 0.92" quat="0.995004 0 0 0.0998334">
       <freejoint name="bowl_0_joint" />
       <inertial pos="0 0 0.0325" mass="0.3" diaginertia="0.000595625 0.000595625 0.00098" />
       <geom name="bowl_0_collision_0" class="object" type="box" pos="0 0 0.005" size="0.058 0.058 0.005" rgba="0.85 0.35 0.15 1" />
@@ -84,7 +84,7 @@
         <geom class="object_visual" type="box" pos="-0.055 0 0.005" size="0.05 0.008 0.005" rgba="0.72 0.73 0.75 1" />
       </body>
     </body>
-    <body name="muesli_box_0" pos="-1 -0.8 0.92" quat="0.99875 0 0 0.0499792">
+    <body name="muesli_box_0" pos="-1 -0.6 0.92" quat="0.99875 0 0 0.0499792">
       <freejoint name="muesli_box_0_joint" />
       <inertial pos="0 0 0.14" mass="0.5" diaginertia="0.00344271 0.00477083 0.00168021" />
       <geom name="muesli_box_0_collision_0" class="object" type="box" pos="0 0 0.14" size="0.095 0.0325 0.14" rgba="0.95 0.78 0.15 1" />

@@ -153,11 +153,11 @@ SceneSpec default_scene_spec() {
   };
   add("cup_0", "cup", "cupboard_top_shelf", {-2.2, 2.2, 0.47}, 0.3);
   add("plate_0", "plate", "cupboard_bottom_shelf", {-2.1, 2.18, 0.12}, 0.0);
-  add("bowl_0", "bowl", "island_right", {-0.3, -0.8, 0.92}, 0.2);
+  add("bowl_0", "bowl", "island_right", {-0.3, -0.6, 0.92}, 0.2);
   add("spoon_0", "spoon", "drawer_sink_top", {-1.62, 2.08, 0.697}, 1.5708);
   add("butter_knife_0", "butter_knife", "drawer_sink_top", {-1.52, 2.1, 0.697}, 1.5708);
   add("fish_knife_0", "fish_knife", "drawer_sink_top", {-1.4, 2.1, 0.697}, 1.6);
-  add("muesli_box_0", "muesli_box", "island_left", {-1.0, -0.8, 0.92}, 0.1);
+  add("muesli_box_0", "muesli_box", "island_left", {-1.0, -0.6, 0.92}, 0.1);
   add("milk_box_0", "milk_box", "fridge_middle_shelf", {-2.7, 0.75, 0.78}, 0.0);
   return spec;
 }

@@ -138,7 +138,8 @@ TEST_CASE("world: frames of a running simulation every period of simulated time"
   World unwatched(kb(), default_scene_spec());
   {
     FrameWriter frames(dir, 0.1, "top", 160, 120);
-    for (int i = 0; i < 250; ++i) {  // 0.5 s of simulated time at 2 ms steps
+    const int steps = static_cast<int>(std::lround(0.5 / watched.model()->opt.timestep));
+    for (int i = 0; i < steps; ++i) {  // 0.5 s of simulated time
       watched.step();
       frames.on_step(watched);
       unwatched.step();
