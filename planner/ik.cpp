@@ -19,13 +19,17 @@ Pose IkSolver::forward(int arm, const Eigen::VectorXd& q) {
 bool IkSolver::descend(int arm, const Pose& target, Eigen::VectorXd& q, const IkOptions& options,
                        double& position_error, double& orientation_error) {
   const mjModel* m = scene_.model();
-  const mjData* d = scene_.data();
   const ArmModel& a = scene_.robot().arm(arm);
+  // The chain hangs on the scene's current torso and base (kinematics of the whole scene
+  // once, then the arm's chain alone per iteration).
+  ArmChain& chain = chain_of(arm);
+  mj_kinematics(m, scene_.data());
+  chain.set_root(scene_.data());
   const auto n = static_cast<Eigen::Index>(a.joints.size());
   Eigen::MatrixXd jacobian(6, n);
   const double w = options.orientation_weight;
   for (int iteration = 0; iteration <= options.max_iterations; ++iteration) {
-    const Pose tcp = forward(arm, q);
+    const Pose tcp = chain.forward(q);
     Eigen::Matrix<double, 6, 1> error = pose_error(tcp, target);
     position_error = error.head<3>().norm();
     orientation_error = error.tail<3>().norm();
@@ -36,12 +40,11 @@ bool IkSolver::descend(int arm, const Pose& target, Eigen::VectorXd& q, const Ik
     // Jacobian columns from the joint axes: hinge → [a × (p - anchor); a], slide → [a; 0].
     const Eigen::Vector3d p = tcp.translation();
     for (Eigen::Index j = 0; j < n; ++j) {
-      const int jid = a.joints[static_cast<std::size_t>(j)].joint;
-      const Eigen::Vector3d axis(d->xaxis[3 * jid], d->xaxis[3 * jid + 1], d->xaxis[3 * jid + 2]);
-      const Eigen::Vector3d anchor(d->xanchor[3 * jid], d->xanchor[3 * jid + 1],
-                                   d->xanchor[3 * jid + 2]);
+      const auto k = static_cast<std::size_t>(j);
+      const int jid = a.joints[k].joint;
+      const Eigen::Vector3d& axis = chain.axis(k);
       if (m->jnt_type[jid] == mjJNT_HINGE) {
-        jacobian.block<3, 1>(0, j) = axis.cross(p - anchor);
+        jacobian.block<3, 1>(0, j) = axis.cross(p - chain.anchor(k));
         jacobian.block<3, 1>(3, j) = axis * w;
       } else {
         jacobian.block<3, 1>(0, j) = axis;
@@ -58,6 +61,13 @@ bool IkSolver::descend(int arm, const Pose& target, Eigen::VectorXd& q, const Ik
     q = scene_.robot().clamp_to_limits(arm, q + step);
   }
   return false;
+}
+
+ArmChain& IkSolver::chain_of(int arm) {
+  const auto k = static_cast<std::size_t>(arm);
+  if (chains_.size() <= k) chains_.resize(k + 1);
+  if (!chains_[k]) chains_[k] = std::make_unique<ArmChain>(scene_.model(), scene_.robot().arm(arm));
+  return *chains_[k];
 }
 
 IkResult IkSolver::solve_local(int arm, const Pose& tcp_target, const Eigen::VectorXd& start,

@@ -7,8 +7,11 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
+#include <vector>
 
+#include "planner/arm_chain.h"
 #include "planner/planning_scene.h"
 #include "planner/pose.h"
 
@@ -61,8 +64,10 @@ class IkSolver {
  private:
   bool descend(int arm, const Pose& target, Eigen::VectorXd& q, const IkOptions& options,
                double& position_error, double& orientation_error);
+  ArmChain& chain_of(int arm);
 
   PlanningScene& scene_;
+  std::vector<std::unique_ptr<ArmChain>> chains_;  ///< per arm, made on first use
 };
 
 }  // namespace autoexp::planner
