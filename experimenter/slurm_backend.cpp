@@ -143,9 +143,11 @@ class SlurmRun {
         continue;
       }
       // The task ended; its results are written before it exits, so look once more.
+      // `autoexp cancel` writes its marker before it calls scancel: a task seen cancelled
+      // after the loop last looked for the marker finds it now.
       if (fs::exists(file)) {
         conclude(attempt, read_result(file));
-      } else if (cancelled_by_us_) {
+      } else if (cancelled_by_us_ || fs::exists(cancel_marker(ctx_))) {
         EpisodeResult r;
         r.status = RunStatus::kInterrupted;
         r.started_at = r.ended_at = wall_now();
