@@ -2,6 +2,9 @@
 // kind of error reported with its line and column.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+
+#include "autoexp/build_info.h"
 #include "experimenter/experiment_parser.h"
 #include "test_support.h"
 
@@ -221,4 +224,27 @@ TEST_CASE("an unreadable file is a clear error", "[parser]") {
   } catch (const ExperimentError& e) {
     CHECK(std::string(e.what()).find("/nonexistent/x.yaml: cannot read") == 0);
   }
+}
+
+TEST_CASE("the experiment files shipped in experiments/ load, and the learning ones learn",
+          "[parser]") {
+  const std::filesystem::path dir = std::filesystem::path(autoexp::kSourceDir) / "experiments";
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++files;
+    INFO(entry.path().string());
+    Experiment ex;
+    REQUIRE_NOTHROW(ex = load_experiment(entry.path()));
+    CHECK_FALSE(ex.workers.empty());
+    const std::string name = entry.path().stem().string();
+    if (name.rfind("tablesetting-learning", 0) == 0) {
+      const LearningSchedule& l = ex.campaign.learning;
+      REQUIRE(l.batch_episodes > 0);
+      CHECK(ex.campaign.episodes % l.batch_episodes == 0);
+      CHECK(ex.campaign.episodes / l.batch_episodes >= 3);
+      CHECK(l.control_share > 0.0);
+    }
+  }
+  CHECK(files >= 4);
 }
