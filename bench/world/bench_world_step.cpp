@@ -1,5 +1,5 @@
 // Benchmark: simulation steps per second of the full kitchen (robot, furniture, objects) at
-// the model's timestep (4 ms) while the robot drives, turns, lifts its torso and swings both
+// the model's timestep (6 ms) while the robot drives, turns, lifts its torso and swings both
 // arms. Prints one line per configuration: steps/s, real-time factor, contacts, sleeping
 // objects. Goal (issue 4): >= 10,000 steps/s on one core.
 #include <fmt/format.h>

@@ -8,7 +8,7 @@
      View it with: mujoco-simulate scenario/models/kitchen.xml -->
 <mujoco model="autoexp_kitchen">
   <compiler angle="radian"/>
-  <option timestep="0.004" integrator="Euler" cone="pyramidal" iterations="50" tolerance="1e-8"/>
+  <option timestep="0.006" integrator="Euler" cone="pyramidal" iterations="50" tolerance="1e-8"/>
   <size njmax="1000" nconmax="250"/>
   <visual>
     <global offwidth="1280" offheight="960" fovy="45"/>

@@ -68,7 +68,7 @@ class World {
   /// Simulated time (s).
   double time() const { return data_->time; }
 
-  /// Advances the simulation by `steps` steps of the model's timestep (4 ms). Per step:
+  /// Advances the simulation by `steps` steps of the model's timestep (6 ms). Per step:
   /// gravity compensation of the robot (qfrc_applied), waking objects something approaches,
   /// putting resting objects to sleep, mj_step. Between calls the model is unmodified (sleeping
   /// objects' contacts are switched off only inside the step), so copies of it are complete.
