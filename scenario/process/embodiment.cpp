@@ -254,6 +254,15 @@ Pose Embodiment::carry_pose(int arm) {
 
 Outcome Embodiment::carry(int arm) { return reach(arm, carry_pose(arm), "carry"); }
 
+void Embodiment::drive_straight(const planner::BasePose& from, const planner::BasePose& to) {
+  const planner::BaseConfig& b = robot().config().base;
+  const auto trajectory = planner::Trajectory::from_path(
+      {Eigen::Vector3d(from.x, from.y, from.yaw), Eigen::Vector3d(to.x, to.y, to.yaw)},
+      Eigen::Vector3d(0.5 * b.max_speed, 0.5 * b.max_speed, b.max_yaw_rate),
+      Eigen::Vector3d(b.max_acceleration, b.max_acceleration, b.max_yaw_acceleration));
+  controller_.follow_base(trajectory, config_.base_tracking, transport_monitor());
+}
+
 bool Embodiment::escape_contact() {
   sync();
   const planner::BasePose start = robot().base_pose(data());
@@ -270,12 +279,7 @@ bool Embodiment::escape_contact() {
       const planner::BasePose to{start.x + step * (c * fx - s * fy),
                                  start.y + step * (s * fx + c * fy), start.yaw};
       if (base_planner_->blocked(to, 0.0)) continue;
-      const planner::BaseConfig& b = robot().config().base;
-      const auto trajectory = planner::Trajectory::from_path(
-          {Eigen::Vector3d(start.x, start.y, start.yaw), Eigen::Vector3d(to.x, to.y, to.yaw)},
-          Eigen::Vector3d(0.5 * b.max_speed, 0.5 * b.max_speed, b.max_yaw_rate),
-          Eigen::Vector3d(b.max_acceleration, b.max_acceleration, b.max_yaw_acceleration));
-      controller_.follow_base(trajectory, config_.base_tracking, transport_monitor());
+      drive_straight(start, to);
       sync();
       const planner::BasePose now = robot().base_pose(data());
       if (!base_planner_->blocked(now, 0.0)) return true;
@@ -308,12 +312,7 @@ bool Embodiment::step_away_to_park(int arm) {
       if (base_planner_->blocked(to, 0.0) || !arm_free_at(half, q) || !arm_free_at(to, q) ||
           !arm_free_at(to, park))
         continue;
-      const planner::BaseConfig& b = robot().config().base;
-      const auto trajectory = planner::Trajectory::from_path(
-          {Eigen::Vector3d(start.x, start.y, start.yaw), Eigen::Vector3d(to.x, to.y, to.yaw)},
-          Eigen::Vector3d(0.5 * b.max_speed, 0.5 * b.max_speed, b.max_yaw_rate),
-          Eigen::Vector3d(b.max_acceleration, b.max_acceleration, b.max_yaw_acceleration));
-      controller_.follow_base(trajectory, config_.base_tracking, transport_monitor());
+      drive_straight(start, to);
       return true;
     }
   }

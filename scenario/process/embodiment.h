@@ -194,6 +194,8 @@ class Embodiment {
   Outcome execute_arm(Outcome outcome, const planner::ArmPlanResult& plan) {
     return execute_arm(std::move(outcome), plan, config_.arm_tracking);
   }
+  /// A short straight base move at half speed, without planning (escapes and side steps).
+  void drive_straight(const planner::BasePose& from, const planner::BasePose& to);
   /// reach_joints, tracked with `tracking`.
   Outcome move_to_joints(int arm, const Eigen::VectorXd& q, const std::string& primitive,
                          const planner::TrackingOptions& tracking);
