@@ -9,6 +9,7 @@
 
 #include "recorder/value.h"
 #include "scenario/plans/failure_handling.h"
+#include "scenario/plans/footprint.h"
 #include "scenario/plans/process_plans.h"
 #include "scenario/plans/robot.h"
 
@@ -533,11 +534,6 @@ bool in_seat_area(const Vec3& point, const std::string& table_name) {
   return false;
 }
 
-double footprint_radius(const std::string& type) {
-  const Vec3& d = robot().knowledge().object_type(type).dimensions;
-  return 0.5 * std::hypot(d[0], d[1]);
-}
-
 }  // namespace
 
 const Plan<Designator(const Designator&, const Designator&)> transport_object{
@@ -599,20 +595,24 @@ const Plan<void(const Designator&, const Designator&)> place_object{
             return perceive_objects(Designator::object({{"include-placed", true}}));
           },
           on<ObjectNotFound>("empty", [](const auto&) { return Recovery::kGiveUp; }));
-      const double radius = footprint_radius(type);
       const double clearance = r.config().placement_clearance;
-      auto free_at = [&](const PlacementCandidate& c) {
-        const Vec3 w = to_world(f, c.x, c.y);
-        if (f.anywhere && in_seat_area(w, destination.text("table"))) return false;
+      const Pose in_hand = r.world().object_pose(name);
+      // Would the object, put down at `w` with yaw `yaw`, keep clear of what is there?
+      auto clear_at = [&](const Vec3& w, double yaw) {
+        const Footprint mine = footprint_of(r.knowledge(), type, w[0], w[1], yaw);
         for (const auto& o : occupied) {
           if (o.text("name") == name) continue;
           const Vec3 p = position_of(o);
-          if (std::hypot(p[0] - w[0], p[1] - w[1]) <
-              radius + footprint_radius(o.text("type")) + clearance) {
-            return false;
-          }
+          const Footprint theirs = footprint_of(r.knowledge(), o.text("type"), p[0], p[1],
+                                                o.at("pose").value("yaw", 0.0));
+          if (too_close(mine, theirs, clearance)) return false;
         }
         return true;
+      };
+      auto free_at = [&](const PlacementCandidate& c) {
+        const Vec3 w = to_world(f, c.x, c.y);
+        if (f.anywhere && in_seat_area(w, destination.text("table"))) return false;
+        return clear_at(w, yaw_of(in_hand));
       };
       Lazy<PlacementCandidate> spots =
           r.decisions().placements(destination, type, f.x, f.y, r.situation()).filter(free_at);
@@ -622,7 +622,6 @@ const Plan<void(const Designator&, const Designator&)> place_object{
             {{"object-type", type}, {"location", f.table_location}});
       }
       PlacementCandidate spot = spots.next_solution();
-      const Pose in_hand = r.world().object_pose(name);
       // After a failed put-down the next spot is approached anew (the arm may not reach it
       // from here either); at most placement_attempts spots are tried.
       bool reapproach = false;
@@ -649,6 +648,11 @@ const Plan<void(const Designator&, const Designator&)> place_object{
             std::size_t turn = 0;
             with_failure_handling(
                 [&] {
+                  // Turns that would push the object into a neighbour are skipped.
+                  while (turn > 0 && turn + 1 < turns.size() &&
+                         !clear_at(w, wrap(yaw_of(in_hand) + turns.at(turn)))) {
+                    ++turn;
+                  }
                   const double object_yaw = wrap(yaw_of(in_hand) + turns.at(turn));
                   rtp("placement-yaw", wrap(object_yaw - f.yaw));
                   put_down_object(arm,
