@@ -101,6 +101,18 @@ nlohmann::json handle_stand_pose(const Container& c, const Vec3& handle, const s
           {"yaw", yaw}};
 }
 
+nlohmann::json look_in_pose(const Container& c, const Vec3& region, double distance, double aside) {
+  const double n = std::hypot(c.handle_approach[0], c.handle_approach[1]);
+  const double ax = n > 1e-9 ? c.handle_approach[0] / n : 1.0;
+  const double ay = n > 1e-9 ? c.handle_approach[1] / n : 0.0;
+  // The hinge-to-handle direction across the front (doors hinged at the bottom have none).
+  const double hx = c.handle_position[0] - c.anchor[0], hy = c.handle_position[1] - c.anchor[1];
+  const double across = -ay * hx + ax * hy;
+  const double side = std::abs(across) > 1e-6 ? (across > 0 ? aside : -aside) : 0.0;
+  return {{"x", region[0] - distance * ax - side * ay},
+          {"y", region[1] - distance * ay + side * ax}};
+}
+
 std::string handle_side_arm(const Container& c) {
   if (c.kind != Container::Kind::kRevolute) return {};
   const double n = std::hypot(c.handle_approach[0], c.handle_approach[1]);

@@ -123,6 +123,13 @@ nlohmann::json handle_stand_pose(const Container& container, const Vec3& handle,
                                  const std::string& arm, double distance = 0.70,
                                  double shoulder = 0.19);
 
+/// Where to stand to look into a container behind a door that stands open: `distance` in
+/// front of the region centre `region`, `aside` towards the handle's edge (away from the
+/// hinge, so that the open door is not in the line of sight). Returns {"x", "y"}: the base
+/// faces the region.
+nlohmann::json look_in_pose(const Container& container, const Vec3& region, double distance,
+                            double aside = 0.3);
+
 /// The arm on the handle's side of a door as seen from its stand pose ("left" or "right");
 /// "" for drawers (either arm).
 std::string handle_side_arm(const Container& container);

@@ -261,26 +261,39 @@ const Plan<Designator(const Designator&, const Designator&)> inspect_location{
         close_again =
             on_abandon("close " + container, [container, arm] { close_container(container, arm); });
       }
+      // Behind a door the shelves are hidden by the counter top or by the door itself from
+      // where opening it ended: look from a pose for looking at the place. Beside a door on a
+      // vertical hinge, the semantic map's pose in front of the opening (clear of the door)
+      // comes first, and the robot goes there before it first looks.
+      const Container* door =
+          location.is_container() ? &r.knowledge().container(location.container) : nullptr;
+      if (door && door->kind != Container::Kind::kRevolute) door = nullptr;
+      const bool behind_door = door != nullptr;
+      const bool beside_door = door && std::abs(door->axis[2]) > 0.5;
+      auto step_in_front = [&] {
+        const Designator look_in =
+            beside_door ? where.with("knowledge-base-pose",
+                                     look_in_pose(*door, region.position,
+                                                  r.decisions().config().look_distance))
+                        : where;
+        with_failure_handling(
+            [&] {
+              approach(r.decisions().base_poses(look_in, region.position[0], region.position[1],
+                                                "look", r.situation()),
+                       name);
+            },
+            on<PlanFailure>("look-from-here",
+                            [](const PlanFailure&) { return Recovery::kGiveUp; }));
+      };
+      if (closed && beside_door) step_in_front();
       look_towards({region.position[0], region.position[1], region.position[2] + 0.05}, name);
       RetryCounter look_again(r.config().search_retries);
-      const bool behind_door =
-          location.is_container() &&
-          r.knowledge().container(location.container).kind == Container::Kind::kRevolute;
       const std::vector<Designator> matches = with_failure_handling(
           [&] { return perceive_objects(object.with("location", name)); },
           on<ObjectNotFound>("look-again", [&](const auto&) {
             if (look_again.do_retry() == Recovery::kEscalate) return Recovery::kEscalate;
-            // Behind a door the shelves are hidden by the counter top (or the door) from where
-            // opening it ended: look again from a pose for looking at the place.
             if (behind_door) {
-              with_failure_handling(
-                  [&] {
-                    approach(r.decisions().base_poses(where, region.position[0], region.position[1],
-                                                      "look", r.situation()),
-                             name);
-                  },
-                  on<PlanFailure>("look-from-here",
-                                  [](const PlanFailure&) { return Recovery::kGiveUp; }));
+              step_in_front();
               look_towards({region.position[0], region.position[1], region.position[2] + 0.05},
                            name);
             }

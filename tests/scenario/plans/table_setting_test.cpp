@@ -426,5 +426,37 @@ TEST_CASE("table setting: the same seed gives a byte-identical task tree", "[pla
   CHECK(first.outcome == second.outcome);
 }
 
+TEST_CASE("table setting: a milk box on the fridge's top shelf is seen past the open door",
+          "[plans][episode][fridge]") {
+  // The door is hinged at its south edge and swings out to the south, where the robot stands
+  // to open it; from there the door hides the shelves. Only the top shelf is searched.
+  test::TempDir dir("fridge");
+  EpisodeOptions options = small_episode(dir.path(), 3);
+  options.scene = SceneSpec{};
+  options.scene->robot_start = {-1.5, 0.6, M_PI};
+  options.scene->objects.push_back(
+      {"milk_box_0", "milk_box", "fridge_top_shelf", {-2.48, 0.69, 1.14}, 0.3, true, "needed"});
+  Task milk;
+  milk.object = {"milk_box", "MilkBox"};
+  milk.destination = cup_task().destination;
+  milk.destination.anywhere = true;
+  milk.destination.regions = {};
+  options.tasks = std::vector<Task>{milk};
+  options.context = {{"search-locations", {"fridge_top_shelf"}}};
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  const recorder::EpisodeData data = load(result.episode_db);
+  const auto opened = contexts_of(data, "OpeningAContainer");
+  REQUIRE(!opened.empty());
+  REQUIRE(*opened.front()->success);
+  // Found at the first look after opening: no object-not-found at the fridge.
+  const auto seen = contexts_of(data, "PerceivingObjects");
+  REQUIRE(!seen.empty());
+  CHECK(*seen.front()->success);
+  const auto* inspect = test::find_context(data, "InspectingLocation");
+  REQUIRE(inspect);
+  CHECK(*inspect->success);
+}
+
 }  // namespace
 }  // namespace autoexp::scenario::plans
