@@ -784,16 +784,29 @@ const Plan<nlohmann::json(const Designator&)> set_table{
                                    {"placed", false},
                                    {"object", ""},
                                    {"failure", ""}};
+          auto give_up = [&](const PlanFailure& f) {
+            result["failure"] = f.failure_class();
+            return Recovery::kGiveUp;
+          };
+          // A robot boxed in by the doors and drawers it left open reaches nothing more:
+          // close them and try the task once more.
+          RetryCounter unblock(1);
           with_failure_handling(
               [&] {
                 const Designator placed = fetch_and_place(object, destination);
                 result["placed"] = true;
                 result["object"] = placed.text("name");
               },
-              on<PlanFailure>("give-up-task", [&](const PlanFailure& f) {
-                result["failure"] = f.failure_class();
-                return Recovery::kGiveUp;
-              }));
+              on<LocationNotReached>("close-containers",
+                                     [&](const PlanFailure& f) {
+                                       if (r.open_containers().empty() ||
+                                           unblock.do_retry() == Recovery::kEscalate) {
+                                         return give_up(f);
+                                       }
+                                       close_open_containers();
+                                       return Recovery::kRetry;
+                                     }),
+              on<PlanFailure>("give-up-task", give_up));
           results.push_back(result);
         }
         close_open_containers();
