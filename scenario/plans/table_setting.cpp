@@ -175,8 +175,27 @@ std::vector<std::string> excluded_names(const Designator& object) {
   return out;
 }
 
-/// The first perceived match that is not excluded.
+/// The planning scene believes a perceived object where perception saw it (upright).
+void believe_in_scene(const Designator& perceived) {
+  planner::PlanningScene& scene = robot().body().scene();
+  const std::string name = perceived.text("name");
+  try {
+    scene.object_state(name);
+  } catch (const std::invalid_argument&) {
+    scene.register_object(name);
+  }
+  const Vec3 at = position_of(perceived);
+  scene.add_object(name, planner::make_pose_rpy(Eigen::Vector3d(at[0], at[1], at[2]), 0, 0,
+                                                perceived.at("pose").at("yaw").get<double>()));
+}
+
+/// The wanted instance itself when it is among the perceived matches, else the first match
+/// that is not excluded.
 Designator first_allowed(const std::vector<Designator>& matches, const Designator& wanted) {
+  const std::string name = wanted.text("name");
+  for (const auto& m : matches) {
+    if (!name.empty() && m.text("name") == name) return m;
+  }
   const std::vector<std::string> excluded = excluded_names(wanted);
   for (const auto& m : matches) {
     if (std::find(excluded.begin(), excluded.end(), m.text("name")) == excluded.end()) return m;
@@ -387,16 +406,7 @@ const Plan<Designator(const Designator&)> fetch_object{
       const std::string type = found.text("type");
       const Vec3 at = position_of(found);
       rtp("location", found.text("location"));
-      // The planning scene believes the object where perception saw it.
-      planner::PlanningScene& scene = r.body().scene();
-      try {
-        scene.object_state(name);
-      } catch (const std::invalid_argument&) {
-        scene.register_object(name);
-      }
-      const double seen_yaw = found.at("pose").at("yaw").get<double>();
-      scene.add_object(
-          name, planner::make_pose_rpy(Eigen::Vector3d(at[0], at[1], at[2]), 0, 0, seen_yaw));
+      believe_in_scene(found);
       // Where the robot stands after finding the object (in front of the opened drawer, say)
       // comes first when the object is within reach from there.
       Lazy<BasePoseCandidate> bases =
@@ -435,10 +445,8 @@ const Plan<Designator(const Designator&)> fetch_object{
             look_towards(at, name);
             const Designator seen =
                 first_allowed(perceive_objects(found.with_all({{"name", name}})), found);
-            const Vec3 now = position_of(seen);
-            scene.add_object(name,
-                             planner::make_pose_rpy(Eigen::Vector3d(now[0], now[1], now[2]), 0, 0,
-                                                    seen.at("pose").at("yaw").get<double>()));
+            // (Another instance when this one is hidden from here: that one is picked up.)
+            believe_in_scene(seen);
             Lazy<GraspCandidate> grasps = r.decisions().grasps(
                 Designator::action(wanted.properties().value("action", nlohmann::json::object())),
                 type, r.arms(), r.situation());

@@ -458,5 +458,31 @@ TEST_CASE("table setting: a milk box on the fridge's top shelf is seen past the 
   CHECK(*inspect->success);
 }
 
+TEST_CASE("table setting: the cup the task names is the one picked up, not its neighbour",
+          "[plans][episode][instance]") {
+  // Two cups side by side; the task names the second and where it is. From the grasp pose
+  // perception sees both (the first one first): the fetch must stay with the named one.
+  test::TempDir dir("instance");
+  EpisodeOptions options = small_episode(dir.path(), 3);
+  options.scene->objects.push_back(
+      {"cup_1", "cup", "sink_area", {0.75, 2.05, 0.861}, 1.5708, true, "needed"});
+  options.object_properties = {
+      {"cup",
+       {{"name", "cup_1"},
+        {"pose", {{"x", 0.75}, {"y", 2.05}, {"z", 0.861}, {"yaw", 1.5708}}},
+        {"location", "sink_area"}}}};
+  double lifted_0 = 0, lifted_1 = 0;
+  options.on_step = [&](World& world) {
+    lifted_0 = std::max(lifted_0, world.object_pose("cup_0").position[2] - 0.861);
+    lifted_1 = std::max(lifted_1, world.object_pose("cup_1").position[2] - 0.861);
+  };
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  const recorder::EpisodeData data = load(result.episode_db);
+  REQUIRE(test::find_context(data, "PickingUpAnObject"));
+  CHECK(lifted_0 < 0.02);
+  CHECK(lifted_1 > 0.05);
+}
+
 }  // namespace
 }  // namespace autoexp::scenario::plans
