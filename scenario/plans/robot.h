@@ -71,6 +71,9 @@ class Robot {
   void closed(const std::string& container);
   /// Objects already placed at their destination (not to be fetched again).
   std::set<std::string>& placed() { return placed_; }
+  /// Where each held object was picked up (its perceived designator then), by object name:
+  /// where it goes back when a fetch is abandoned.
+  std::map<std::string, Designator>& picked_from() { return picked_from_; }
 
  private:
   World* world_;
@@ -83,6 +86,7 @@ class Robot {
   std::map<std::string, Designator> beliefs_;
   std::vector<std::string> opened_;
   std::set<std::string> placed_;
+  std::map<std::string, Designator> picked_from_;
 };
 
 /// The current robot; throws std::logic_error when no RobotScope is active.

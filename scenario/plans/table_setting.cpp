@@ -155,13 +155,59 @@ void look_towards(const Vec3& point, const std::string& what) {
   look_at(Designator::location({{"name", what}, {"point", {point[0], point[1], point[2]}}}));
 }
 
-/// Releases whatever the arms hold and parks them (clean-up of abandoned manipulation).
-void release_everything() {
+/// Puts a held object back where it was picked up, when that is within reach of where the
+/// robot stands. True when the hand is empty afterwards.
+bool put_back(const std::string& arm, const std::string& name) {
+  Robot& r = robot();
+  const auto from = r.picked_from().find(name);
+  if (from == r.picked_from().end() || !from->second.has("pose")) return false;
+  const Designator& picked = from->second;
+  const Vec3 at = position_of(picked);
+  const Vec3 base = r.world().base_pose();
+  const double d = std::hypot(at[0] - base[0], at[1] - base[1]);
+  const HeuristicConfig& h = r.decisions().config();
+  if (d < h.reach_min || d > h.reach_max) return false;
+  const double yaw = yaw_of(r.world().object_pose(name));
+  with_failure_handling(
+      [&] {
+        put_down_object(arm, Designator::location({{"name", picked.text("location")},
+                                                   {"object-pose",
+                                                    {{"x", at[0]},
+                                                     {"y", at[1]},
+                                                     {"z", at[2] + r.config().placement_lift},
+                                                     {"yaw", yaw}}}}));
+      },
+      on<PlanFailure>("drop", [](const PlanFailure&) { return Recovery::kGiveUp; }));
+  return r.body().held_object(r.body().arm(arm)).empty();
+}
+
+/// Sets what the arms hold down instead of dropping it (clean-up of abandoned manipulation):
+/// back where it was picked up when that is in reach, else anywhere free on `table` (if
+/// given); released where it is only when neither works. A dropped object lands on the floor
+/// or on its side, where no later task can use it.
+void set_down_everything(const std::string& table) {
   Robot& r = robot();
   for (const auto& arm : r.arms()) {
     const int a = r.body().arm(arm);
-    if (r.body().held_object(a).empty()) continue;
-    r.body().release(a);
+    const std::string name = r.body().held_object(a);
+    if (name.empty()) continue;
+    bool done = put_back(arm, name);
+    if (!done && !table.empty()) {
+      const std::optional<Designator> belief = r.belief(name);
+      const Designator object =
+          Designator::object({{"name", name}, {"type", belief ? belief->text("type") : ""}});
+      with_failure_handling(
+          [&] {
+            place_object(object,
+                         Designator::location(
+                             {{"table", table}, {"anywhere", true}, {"within-reach", true}}));
+          },
+          on<PlanFailure>("drop", [](const PlanFailure&) { return Recovery::kGiveUp; }));
+      // Set down, not set: a later task may fetch it from there.
+      r.placed().erase(name);
+      done = r.body().held_object(a).empty();
+    }
+    if (!done) r.body().release(a);
     park_arm(arm);
   }
 }
@@ -378,7 +424,7 @@ const Plan<Designator(const Designator&, const Designator&)> pick_up_object{
       rtp("grasp-tilt", tilt);
       const planner::Pose frame =
           grasp_frame(type, grasp, yaw, at[0], at[1], base[0], base[1], tilt);
-      on_abandon("release and park " + arm, [] { release_everything(); });
+      on_abandon("set down and park " + arm, [] { set_down_everything(""); });
       open_gripper(arm);
       const nlohmann::json frame_data = frame_json(frame);
       move_arm(Designator::action({{"arm", arm},
@@ -391,6 +437,8 @@ const Plan<Designator(const Designator&, const Designator&)> pick_up_object{
       close_gripper(arm, name);
       lift_object(arm);
       carry_object(arm);
+      // (A copy: the designator chain moves on with the object.)
+      r.picked_from().insert_or_assign(name, Designator::object(object.properties()));
       Designator held = object.with_all({{"arm", arm}, {"grasp", grasp}});
       object.equate(held);
       r.believe(held);
@@ -630,9 +678,20 @@ const Plan<void(const Designator&, const Designator&)> place_object{
         }
         return true;
       };
+      // Setting an object down out of the way (a clean-up) takes any free spot within reach,
+      // seat areas included.
+      const bool within_reach = destination.get<bool>("within-reach").value_or(false);
+      const Vec3 stand = r.world().base_pose();
       auto free_at = [&](const PlacementCandidate& c) {
         const Vec3 w = to_world(f, c.x, c.y);
-        if (f.anywhere && in_seat_area(w, destination.text("table"))) return false;
+        if (f.anywhere && !within_reach && in_seat_area(w, destination.text("table"))) {
+          return false;
+        }
+        if (within_reach) {
+          const double d = std::hypot(w[0] - stand[0], w[1] - stand[1]);
+          const HeuristicConfig& h = r.decisions().config();
+          if (d < h.reach_min || d > h.reach_max) return false;
+        }
         return clear_at(w, yaw_of(in_hand));
       };
       Lazy<PlacementCandidate> spots =
@@ -747,7 +806,8 @@ const Plan<Designator(const Designator&, const Designator&)> fetch_and_place{
       Robot& r = robot();
       rtp("object-type", object.text("type"));
       rtp("destination", destination.text("seat", destination.text("table")));
-      on_abandon("release held objects", [] { release_everything(); });
+      const std::string table = destination.text("table");
+      on_abandon("set down held objects", [table] { set_down_everything(table); });
       std::vector<std::string> excluded;
       RetryCounter other_instance(1);
       Designator placed = with_failure_handling(
@@ -762,7 +822,7 @@ const Plan<Designator(const Designator&, const Designator&)> fetch_and_place{
           on<PlanFailure>("other-instance", [&](const PlanFailure& f) {
             const std::string name = f.details().value("object", std::string());
             if (!name.empty()) excluded.push_back(name);
-            release_everything();
+            set_down_everything(table);
             return other_instance.do_retry();
           }));
       object.equate(placed);

@@ -484,5 +484,35 @@ TEST_CASE("table setting: the cup the task names is the one picked up, not its n
   CHECK(lifted_1 > 0.05);
 }
 
+TEST_CASE("table setting: a cup that cannot go to its seat is set down on the table, not dropped",
+          "[plans][episode][set-down]") {
+  // A newspaper covers the cup's region at seat 0 (right of and behind the plate):
+  // NoPlacementPose. The fetch-and-place gives up on this cup, and the robot sets it down
+  // free on the table instead of opening its hand where it stands.
+  test::TempDir dir("set-down");
+  EpisodeOptions options = small_episode(dir.path(), 3);
+  options.scene->objects.push_back(
+      {"newspaper_0", "newspaper", "meal_table", {1.435, -1.65, 0.7405}, 0.0, false, "clutter"});
+  options.context = {{"search-locations", {"sink_area"}}};
+  double lowest = 10;
+  bool lifted = false;
+  options.on_step = [&](World& world) {
+    const double z = world.object_pose("cup_0").position[2];
+    lifted = lifted || z > 0.9;
+    if (lifted) lowest = std::min(lowest, z);
+  };
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  REQUIRE(lifted);
+  const recorder::EpisodeData data = load(result.episode_db);
+  const auto placing = contexts_of(data, "PlacingAnObject");
+  REQUIRE(placing.size() >= 2);
+  CHECK(placing.front()->failure_class == "NoPlacementPose");
+  CHECK(*placing.back()->success);
+  // On the table top (0.74 m), never on the floor; standing.
+  CHECK(lowest > 0.7);
+  CHECK(result.tasks.at(0).at("placed") == false);
+}
+
 }  // namespace
 }  // namespace autoexp::scenario::plans
