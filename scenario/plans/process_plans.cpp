@@ -78,8 +78,23 @@ const Plan<void(const Designator&)> navigate{
       const nlohmann::json& p = location.at("pose");
       const planner::BasePose goal{p.at("x").get<double>(), p.at("y").get<double>(),
                                    p.at("yaw").get<double>()};
-      throw_on_failure(robot().body().navigate(goal),
-                       {{"location", location.text("name", location.text("for"))}});
+      Robot& r = robot();
+      const std::string where = location.text("name", location.text("for"));
+      // A robot boxed in (by doors it left open, between a chair and the table) would search
+      // one impossible drive after another, each exhausting RRTConnect: after a few from this
+      // very pose the next fails at once, until it moves or closes a container.
+      const Vec3 here = r.world().base_pose();
+      const int without_path = r.drives_without_path(here);
+      if (without_path >= r.config().boxed_in_drives) {
+        throw LocationNotReached(
+            fmt::format("boxed in: the last {} drives from here found no path", without_path),
+            {{"location", where}});
+      }
+      const Outcome o = r.body().navigate(goal);
+      // (The base planner's words for an exhausted search, not a blocked goal.)
+      r.note_drive(here, o.motion == planner::MotionStatus::kPlanningFailed &&
+                             o.detail.rfind("no path", 0) == 0);
+      throw_on_failure(o, {{"location", where}});
     }};
 
 const Plan<void(double)> move_torso{"MovingTorso", {"height"}, [](double height) {

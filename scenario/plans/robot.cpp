@@ -2,6 +2,7 @@
 #include "scenario/plans/robot.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace autoexp::scenario::plans {
@@ -46,6 +47,29 @@ void Robot::opened(const std::string& container) {
 
 void Robot::closed(const std::string& container) {
   opened_.erase(std::remove(opened_.begin(), opened_.end(), container), opened_.end());
+  no_path_drives_ = 0;  // the way may be free now
+}
+
+namespace {
+bool same_stand(const Vec3& a, const Vec3& b) {
+  return std::hypot(a[0] - b[0], a[1] - b[1]) < 0.02 && std::abs(a[2] - b[2]) < 0.05;
+}
+}  // namespace
+
+void Robot::note_drive(const Vec3& from, bool found_no_path) {
+  if (!found_no_path) {
+    no_path_drives_ = 0;
+    return;
+  }
+  if (no_path_drives_ == 0 || !same_stand(from, no_path_from_)) {
+    no_path_from_ = from;
+    no_path_drives_ = 0;
+  }
+  ++no_path_drives_;
+}
+
+int Robot::drives_without_path(const Vec3& from) const {
+  return no_path_drives_ > 0 && same_stand(from, no_path_from_) ? no_path_drives_ : 0;
 }
 
 Robot& robot() {

@@ -23,6 +23,7 @@ namespace autoexp::scenario::plans {
 /// Tunable settings of the table-setting plans (metres, radians, counts).
 struct PlanConfig {
   int search_retries = 1;      ///< looks again at a place after a miss (perception noise)
+  int boxed_in_drives = 6;     ///< drives without a path from one pose before it counts as boxed in
   int grasp_retries = 1;       ///< same grasp again after a manipulation failure
   int regrasp_retries = 2;     ///< re-grasps of a lost object during transport
   int placement_attempts = 6;  ///< spots (each approached anew) tried per placement
@@ -71,6 +72,11 @@ class Robot {
   void closed(const std::string& container);
   /// Objects already placed at their destination (not to be fetched again).
   std::set<std::string>& placed() { return placed_; }
+  /// Counts the drives from `from` that found no path; the count starts afresh when the robot
+  /// stands elsewhere or closes a container.
+  void note_drive(const Vec3& from, bool found_no_path);
+  /// Drives from `from` that found no path, in a row.
+  int drives_without_path(const Vec3& from) const;
   /// Where each held object was picked up (its perceived designator then), by object name:
   /// where it goes back when a fetch is abandoned.
   std::map<std::string, Designator>& picked_from() { return picked_from_; }
@@ -87,6 +93,8 @@ class Robot {
   std::vector<std::string> opened_;
   std::set<std::string> placed_;
   std::map<std::string, Designator> picked_from_;
+  Vec3 no_path_from_{};
+  int no_path_drives_ = 0;
 };
 
 /// The current robot; throws std::logic_error when no RobotScope is active.

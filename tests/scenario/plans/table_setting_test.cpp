@@ -8,6 +8,7 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -511,6 +512,38 @@ TEST_CASE("table setting: a cup that cannot go to its seat is set down on the ta
   CHECK(*placing.back()->success);
   // On the table top (0.74 m), never on the floor; standing.
   CHECK(lowest > 0.7);
+  CHECK(result.tasks.at(0).at("placed") == false);
+}
+
+TEST_CASE("table setting: a robot boxed in stops searching for drives that cannot exist",
+          "[plans][episode][boxed-in]") {
+  // Four laundry baskets around the start leave no way out. After a few exhausted path
+  // searches from there, drives fail at once instead of each searching again.
+  test::TempDir dir("boxed-in");
+  EpisodeOptions options = small_episode(dir.path(), 3);
+  options.scene->robot_start = {0.0, 0.0, 0.0};
+  int k = 0;
+  for (const auto& [x, y, yaw] : std::vector<std::array<double, 3>>{
+           {0.6, 0.0, M_PI / 2}, {-0.6, 0.0, M_PI / 2}, {0.0, 0.6, 0.0}, {0.0, -0.6, 0.0}}) {
+    options.scene->objects.push_back({"laundry_basket_" + std::to_string(k++),
+                                      "laundry_basket",
+                                      "floor",
+                                      {x, y, 0.0005},
+                                      yaw,
+                                      true,
+                                      "obstacle"});
+  }
+  options.context = {{"search-locations", {"sink_area", "island_left", "island_right"}}};
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  const recorder::EpisodeData data = load(result.episode_db);
+  int no_path = 0, boxed_in = 0;
+  for (const auto& f : data.failures) {
+    no_path += f.message.find("no path within") != std::string::npos;
+    boxed_in += f.message.rfind("boxed in:", 0) == 0;
+  }
+  CHECK(no_path == 6);
+  CHECK(boxed_in > 0);
   CHECK(result.tasks.at(0).at("placed") == false);
 }
 
