@@ -155,6 +155,14 @@ void look_towards(const Vec3& point, const std::string& what) {
   look_at(Designator::location({{"name", what}, {"point", {point[0], point[1], point[2]}}}));
 }
 
+/// True when the floor-plane point (x, y) lies in the arm's reach ring around the base pose
+/// `base` (the heuristic layer's reach_min .. reach_max).
+bool in_reach(const Vec3& base, double x, double y) {
+  const double d = std::hypot(x - base[0], y - base[1]);
+  const HeuristicConfig& h = robot().decisions().config();
+  return d >= h.reach_min && d <= h.reach_max;
+}
+
 /// Puts a held object back where it was picked up, when that is within reach of where the
 /// robot stands. True when the hand is empty afterwards.
 bool put_back(const std::string& arm, const std::string& name) {
@@ -163,10 +171,7 @@ bool put_back(const std::string& arm, const std::string& name) {
   if (from == r.picked_from().end() || !from->second.has("pose")) return false;
   const Designator& picked = from->second;
   const Vec3 at = position_of(picked);
-  const Vec3 base = r.world().base_pose();
-  const double d = std::hypot(at[0] - base[0], at[1] - base[1]);
-  const HeuristicConfig& h = r.decisions().config();
-  if (d < h.reach_min || d > h.reach_max) return false;
+  if (!in_reach(r.world().base_pose(), at[0], at[1])) return false;
   const double yaw = yaw_of(r.world().object_pose(name));
   with_failure_handling(
       [&] {
@@ -461,11 +466,9 @@ const Plan<Designator(const Designator&)> fetch_object{
           r.decisions().base_poses(found, at[0], at[1], "grasp", r.situation());
       {
         const Vec3 here = r.world().base_pose();
-        const double d = std::hypot(here[0] - at[0], here[1] - at[1]);
-        const HeuristicConfig& h = r.decisions().config();
-        if (!found.has("base-pose") && d >= h.reach_min && d <= h.reach_max) {
+        if (!found.has("base-pose") && in_reach(here, at[0], at[1])) {
           BasePoseCandidate c;
-          c.distance = d;
+          c.distance = std::hypot(here[0] - at[0], here[1] - at[1]);
           c.angle = std::atan2(here[1] - at[1], here[0] - at[0]);
           c.yaw_offset = wrap(here[2] - wrap(c.angle + M_PI));
           c.x = here[0];
@@ -687,11 +690,7 @@ const Plan<void(const Designator&, const Designator&)> place_object{
         if (f.anywhere && !within_reach && in_seat_area(w, destination.text("table"))) {
           return false;
         }
-        if (within_reach) {
-          const double d = std::hypot(w[0] - stand[0], w[1] - stand[1]);
-          const HeuristicConfig& h = r.decisions().config();
-          if (d < h.reach_min || d > h.reach_max) return false;
-        }
+        if (within_reach && !in_reach(stand, w[0], w[1])) return false;
         return clear_at(w, yaw_of(in_hand));
       };
       Lazy<PlacementCandidate> spots =
@@ -713,10 +712,7 @@ const Plan<void(const Designator&, const Designator&)> place_object{
             rtp("placement-y", spot.y);
             rtp("placement-source", spot.source);
             // Stay where we are when the spot is within reach, else approach it.
-            const Vec3 base = r.world().base_pose();
-            const double d = std::hypot(base[0] - w[0], base[1] - w[1]);
-            const HeuristicConfig& h = r.decisions().config();
-            if (reapproach || d < h.reach_min || d > h.reach_max) {
+            if (reapproach || !in_reach(r.world().base_pose(), w[0], w[1])) {
               approach(r.decisions().base_poses(destination.with("type", type), w[0], w[1], "place",
                                                 r.situation()),
                        destination.text("seat", f.table_location));
