@@ -84,11 +84,10 @@ const Plan<void(const Designator&)> navigate{
       // one impossible drive after another, each exhausting RRTConnect: after a few from this
       // very pose the next fails at once, until it moves or closes a container.
       const Vec3 here = r.world().base_pose();
-      const int without_path = r.drives_without_path(here);
-      if (without_path >= r.config().boxed_in_drives) {
-        throw LocationNotReached(
-            fmt::format("boxed in: the last {} drives from here found no path", without_path),
-            {{"location", where}});
+      if (r.boxed_in()) {
+        throw LocationNotReached(fmt::format("boxed in: the last {} drives from here found no path",
+                                             r.drives_without_path(here)),
+                                 {{"location", where}});
       }
       const Outcome o = r.body().navigate(goal);
       // (The base planner's words for an exhausted search, not a blocked goal.)

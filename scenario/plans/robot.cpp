@@ -72,6 +72,10 @@ int Robot::drives_without_path(const Vec3& from) const {
   return no_path_drives_ > 0 && same_stand(from, no_path_from_) ? no_path_drives_ : 0;
 }
 
+bool Robot::boxed_in() {
+  return drives_without_path(world_->base_pose()) >= config_.boxed_in_drives;
+}
+
 Robot& robot() {
   if (!g_robot) throw std::logic_error("a table-setting plan ran without a current robot");
   return *g_robot;

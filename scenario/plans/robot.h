@@ -77,6 +77,8 @@ class Robot {
   void note_drive(const Vec3& from, bool found_no_path);
   /// Drives from `from` that found no path, in a row.
   int drives_without_path(const Vec3& from) const;
+  /// True when the last `boxed_in_drives` drives from where the robot stands found no path.
+  bool boxed_in();
   /// Where each held object was picked up (its perceived designator then), by object name:
   /// where it goes back when a fetch is abandoned.
   std::map<std::string, Designator>& picked_from() { return picked_from_; }

@@ -857,6 +857,12 @@ const Plan<nlohmann::json(const Designator&)> set_table{
           RetryCounter unblock(1);
           with_failure_handling(
               [&] {
+                // Still boxed in after that, every drive of every later task would fail at
+                // once, location after location: those tasks are given up untried.
+                if (r.boxed_in()) {
+                  throw LocationNotReached("boxed in: the task is given up untried",
+                                           {{"object-type", object.text("type")}});
+                }
                 const Designator placed = fetch_and_place(object, destination);
                 result["placed"] = true;
                 result["object"] = placed.text("name");

@@ -534,6 +534,9 @@ TEST_CASE("table setting: a robot boxed in stops searching for drives that canno
                                       "obstacle"});
   }
   options.context = {{"search-locations", {"sink_area", "island_left", "island_right"}}};
+  // Three tasks: the two after the first are given up untried, not searched for at every
+  // location with drives that fail at once.
+  options.tasks = std::vector<Task>{cup_task(), cup_task(), cup_task()};
   const EpisodeResult result = run_episode(options);
   INFO(result.tasks.dump());
   const recorder::EpisodeData data = load(result.episode_db);
@@ -544,7 +547,12 @@ TEST_CASE("table setting: a robot boxed in stops searching for drives that canno
   }
   CHECK(no_path == 6);
   CHECK(boxed_in > 0);
-  CHECK(result.tasks.at(0).at("placed") == false);
+  CHECK(contexts_of(data, "FetchAndPlace").size() == 1);
+  REQUIRE(result.tasks.size() == 3);
+  for (const auto& task : result.tasks) {
+    CHECK(task.at("placed") == false);
+    CHECK(task.at("failure") == "LocationNotReached");
+  }
 }
 
 }  // namespace
