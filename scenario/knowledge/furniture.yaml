@@ -120,7 +120,8 @@ locations:
   drawer_sink_top: {label: Drawer, furniture: sink_counter, site: drawer_sink_top_interior, extent: [0.245, 0.18], container: drawer_sink_top, clearance: 0.1}
   drawer_sink_middle: {label: Drawer, furniture: sink_counter, site: drawer_sink_middle_interior, extent: [0.245, 0.21], container: drawer_sink_middle, clearance: 0.18}
   drawer_sink_bottom: {label: Drawer, furniture: sink_counter, site: drawer_sink_bottom_interior, extent: [0.245, 0.24], container: drawer_sink_bottom, clearance: 0.3}
-  dishwasher_rack: {label: Dishwasher, furniture: sink_counter, site: dishwasher_rack_surface, extent: [0.25, 0.22], container: dishwasher, clearance: 0.38}
+  # (The dishwasher's rack is no location: behind the drop-down door it lies out of the arm's
+  # reach from any base pose, and the open door blocks the way along the counter.)
   fridge_bottom_shelf: {label: Fridge, furniture: fridge, site: fridge_bottom_shelf, extent: [0.24, 0.25], container: fridge, clearance: 0.34}
   fridge_middle_shelf: {label: Fridge, furniture: fridge, site: fridge_middle_shelf, extent: [0.24, 0.25], container: fridge, clearance: 0.32}
   fridge_top_shelf: {label: Fridge, furniture: fridge, site: fridge_top_shelf, extent: [0.24, 0.25], container: fridge, clearance: 0.52}

@@ -11,7 +11,7 @@ categories:
     - {location: drawer_sink_top, prior: 0.3}
   tableware:
     - {location: island_right, prior: 0.6}
-    - {location: dishwasher_rack, prior: 0.4}
+    - {location: sink_counter_middle, prior: 0.4}
   food:
     - {location: sink_counter_left, prior: 0.8}
     - {location: island_left, prior: 0.2}
@@ -21,10 +21,10 @@ categories:
 types:
   cup:
     - {location: sink_area, prior: 0.7}
-    - {location: dishwasher_rack, prior: 0.3}
+    - {location: sink_counter_middle, prior: 0.3}
   plate:
     - {location: island_right, prior: 0.7}
-    - {location: dishwasher_rack, prior: 0.3}
+    - {location: sink_counter_middle, prior: 0.3}
   bowl:
     - {location: island_right, prior: 0.6}
     - {location: sink_area, prior: 0.4}

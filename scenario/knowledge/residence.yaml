@@ -9,13 +9,11 @@ categories:
     - {location: fridge_bottom_shelf, prior: 0.25}
     - {location: fridge_top_shelf, prior: 0.15}
   cutlery:
-    - {location: drawer_sink_top, prior: 0.6}
-    - {location: island_drawer_left, prior: 0.3}
-    - {location: dishwasher_rack, prior: 0.1}
+    - {location: drawer_sink_top, prior: 0.65}
+    - {location: island_drawer_left, prior: 0.35}
   tableware:
-    - {location: cupboard_top_shelf, prior: 0.5}
-    - {location: cupboard_bottom_shelf, prior: 0.3}
-    - {location: dishwasher_rack, prior: 0.2}
+    - {location: cupboard_top_shelf, prior: 0.6}
+    - {location: cupboard_bottom_shelf, prior: 0.4}
   food:
     - {location: island_left, prior: 0.5}
     - {location: sink_counter_left, prior: 0.5}
@@ -29,13 +27,13 @@ types:
   cup:
     - {location: cupboard_top_shelf, prior: 0.5}
     - {location: sink_area, prior: 0.3}
-    - {location: dishwasher_rack, prior: 0.2}
+    - {location: cupboard_bottom_shelf, prior: 0.2}
   plate:
     - {location: cupboard_bottom_shelf, prior: 0.7}
-    - {location: dishwasher_rack, prior: 0.3}
+    - {location: cupboard_top_shelf, prior: 0.3}
   bowl:
     - {location: cupboard_top_shelf, prior: 0.5}
-    - {location: dishwasher_rack, prior: 0.3}
+    - {location: cupboard_bottom_shelf, prior: 0.3}
     - {location: island_right, prior: 0.2}
   muesli_box:
     - {location: island_left, prior: 0.5}

@@ -121,7 +121,7 @@ TEST_CASE("knowledge: possible residence locations come in priority order", "[kn
   for (const auto& e : kb().possible_residence_locations("muesli_box")) {
     CHECK(e.location != "drawer_sink_top");
   }
-  CHECK(kb().is_usual_location("plate", "dishwasher_rack"));
+  CHECK(kb().is_usual_location("plate", "cupboard_top_shelf"));
   CHECK_FALSE(kb().is_usual_location("plate", "fridge_top_shelf"));
 }
 
@@ -186,8 +186,8 @@ TEST_CASE("knowledge: bad knowledge files are reported with file, line and colum
   }
   SECTION("priors that do not sum to one") {
     const auto dir = copy_knowledge("priors");
-    replace_in(dir / "residence.yaml", "{location: dishwasher_rack, prior: 0.3}",
-               "{location: dishwasher_rack, prior: 0.4}");
+    replace_in(dir / "residence.yaml", "{location: cupboard_top_shelf, prior: 0.3}",
+               "{location: cupboard_top_shelf, prior: 0.4}");
     CHECK(load_error(dir).find("sum to") != std::string::npos);
   }
   SECTION("YAML syntax error") {

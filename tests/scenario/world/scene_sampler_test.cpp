@@ -85,10 +85,10 @@ TEST_CASE("world: objects start where the household keeps them, not where the ro
     }
   }
   REQUIRE(total > 100);
-  // The household: sink area 0.7, dishwasher 0.3 (then 15% anywhere else); the robot's
+  // The household: sink area 0.7, the counter beside it 0.3 (then 15% anywhere else); the robot's
   // residence.yaml puts the cupboard's top shelf first.
   CHECK(kb().usual_locations("cup").front().location == "cupboard_top_shelf");
-  CHECK(static_cast<double>(cups["sink_area"] + cups["dishwasher_rack"]) / total > 0.75);
+  CHECK(static_cast<double>(cups["sink_area"] + cups["sink_counter_middle"]) / total > 0.75);
   CHECK(static_cast<double>(cups["cupboard_top_shelf"]) / total < 0.1);
   // A type the household file does not name is kept where the robot's knowledge says.
   CHECK(kb().household_locations("vase").front().location ==
