@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <tuple>
 
 #include "recorder/episode_data.h"
 
@@ -268,6 +269,71 @@ nlohmann::json PrototypicalExperience::to_json(std::size_t max_paths) const {
           {"path_count", paths_.size()},
           {"root", node_json(*root_)},
           {"paths", std::move(paths)}};
+}
+
+namespace {
+
+/// OSPT, LPFO and PSPT of the steps below `node` (JSON form), leaving out the node `skipped`.
+struct Rank {
+  double ospt = 0, lpfo = 0, pspt = 0;
+  auto key() const { return std::tie(ospt, lpfo, pspt); }
+};
+
+/// A node's children by reference (the plans compare nodes by address).
+const nlohmann::json& children_of(const nlohmann::json& n) {
+  static const nlohmann::json none = nlohmann::json::array();
+  auto it = n.find("children");
+  return it != n.end() && it->is_array() ? *it : none;
+}
+
+double json_failure_rate(const nlohmann::json& n) {
+  const double instances = n.value("instances", 0.0);
+  if (instances <= 0) return 0;
+  auto outcomes = n.find("outcomes");
+  if (outcomes == n.end() || !outcomes->is_object()) return 1;
+  const double ok = outcomes->value(std::string(recorder::kSuccessOutcome), 0.0);
+  return (instances - ok) / instances;
+}
+
+void rank_below(const nlohmann::json& node, const nlohmann::json* skipped, Rank& r) {
+  for (const auto& c : children_of(node)) {
+    if (&c == skipped) continue;
+    r.lpfo = std::max(r.lpfo, json_failure_rate(c));
+    if (children_of(c).empty()) {
+      auto ci = c.find("duration-confidence");
+      if (ci != c.end() && ci->is_array() && ci->size() == 2) {
+        r.ospt += ci->at(0).get<double>();
+        r.pspt += ci->at(1).get<double>();
+      }
+    }
+    rank_below(c, skipped, r);
+  }
+}
+
+}  // namespace
+
+std::optional<bool> skipping_ranks_better(const nlohmann::json& pe,
+                                          const std::vector<std::string>& chain) {
+  if (chain.empty() || !pe.contains("root")) return std::nullopt;
+  const nlohmann::json* parent = nullptr;
+  const nlohmann::json* node = &pe.at("root");
+  for (const auto& type : chain) {
+    const nlohmann::json* next = nullptr;
+    for (const auto& c : children_of(*node)) {
+      if (c.value("task", std::string()) == type) {
+        next = &c;
+        break;
+      }
+    }
+    if (!next) return std::nullopt;
+    parent = node;
+    node = next;
+  }
+  if (!node->value("optional", false)) return std::nullopt;
+  Rank keep, skip;
+  rank_below(*parent, nullptr, keep);
+  rank_below(*parent, node, skip);
+  return skip.key() < keep.key();
 }
 
 }  // namespace autoexp::learners

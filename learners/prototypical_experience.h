@@ -100,4 +100,14 @@ class PrototypicalExperience {
   std::vector<PePath> paths_;
 };
 
+/// Table 5.3's ranking for one optional step, as the plans ask it while running (a PE
+/// strategy such as leaving a container open): in `pe` (PrototypicalExperience::to_json), the
+/// node reached from the root by the task types of `chain` (outermost first; each the first
+/// child of that type). Its parent's subtree is ranked with and without it — OSPT, then
+/// LPFO, then PSPT, as the paths are — and the answer is true when leaving it out ranks
+/// better, false when keeping it ranks as well or better, nullopt when `chain` names no node
+/// or one that is not optional (the robot never went on without it).
+std::optional<bool> skipping_ranks_better(const nlohmann::json& pe,
+                                          const std::vector<std::string>& chain);
+
 }  // namespace autoexp::learners

@@ -30,6 +30,9 @@ std::vector<PlacementCandidate> ExperienceModels::rank_placements(
     const std::string&, const std::vector<PlacementCandidate>&, const Situation&) const {
   return {};
 }
+std::optional<bool> ExperienceModels::skip_optional_step(const std::vector<std::string>&) const {
+  return std::nullopt;
+}
 
 namespace {
 
@@ -300,6 +303,16 @@ Lazy<PlacementCandidate> DecisionSources::placements(const Designator& destinati
   if (!ranked.empty()) drawn = std::move(ranked);
   return Lazy<PlacementCandidate>::from(std::move(fixed))
       .then(Lazy<PlacementCandidate>::from(std::move(drawn)));
+}
+
+bool DecisionSources::leave_out_step(const std::string& task_type,
+                                     const std::string& required) const {
+  if (const nlohmann::json* c = context_constraint(required)) {
+    if (c->is_boolean() && c->get<bool>()) return false;
+  }
+  std::vector<std::string> chain = PlanRuntime::current().task_stack();
+  chain.push_back(task_type);
+  return experience_->skip_optional_step(chain).value_or(false);
 }
 
 }  // namespace autoexp::scenario::plans

@@ -93,6 +93,10 @@ class ExperienceModels {
   virtual std::vector<PlacementCandidate> rank_placements(
       const std::string& object_type, const std::vector<PlacementCandidate>& valid,
       const Situation& situation) const;
+  /// Prototypical-experience strategy for an optional step (Algorithm 5.8, Table 5.3): true
+  /// when leaving out the task at the end of `chain` (task types of the running plans,
+  /// outermost first) ranks better, false when keeping it does; nullopt = no opinion.
+  virtual std::optional<bool> skip_optional_step(const std::vector<std::string>& chain) const;
 };
 
 /// The models of directory `dir` (the supervisor's AUTOEXP_MODELS / --models): an empty
@@ -189,6 +193,11 @@ class DecisionSources {
 
   /// The arms allowed by the "valid-arms" constraint (all of `robot_arms` without one).
   static std::vector<std::string> valid_arms(const std::vector<std::string>& robot_arms);
+
+  /// Whether the running plan leaves out its optional step `task_type`: the context
+  /// constraint `required` (true: the step is always done) comes first, then the
+  /// prototypical experience's strategy (experience); without either the step is done.
+  bool leave_out_step(const std::string& task_type, const std::string& required) const;
 
  private:
   BasePoseCandidate at_relative(double x, double y, double distance, double angle,

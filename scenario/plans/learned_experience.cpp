@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "learners/model_version.h"
+#include "learners/prototypical_experience.h"
 
 namespace autoexp::scenario::plans {
 
@@ -71,7 +72,16 @@ std::unique_ptr<LearnedExperience> LearnedExperience::load(const std::filesystem
   if (models.has("expectation/models.json")) {
     out->expectation_.emplace(learners::ExpectationModel::load(models));
   }
+  if (models.has("prototypical_experience.json")) {
+    out->prototypical_ = models.json("prototypical_experience.json");
+  }
   return out;
+}
+
+std::optional<bool> LearnedExperience::skip_optional_step(
+    const std::vector<std::string>& chain) const {
+  if (prototypical_.is_null()) return std::nullopt;
+  return learners::skipping_ranks_better(prototypical_, chain);
 }
 
 std::vector<ResidenceCandidate> LearnedExperience::residence_locations(

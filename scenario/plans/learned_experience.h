@@ -53,6 +53,7 @@ class LearnedExperience : public ExperienceModels {
   std::vector<PlacementCandidate> rank_placements(const std::string& object_type,
                                                   const std::vector<PlacementCandidate>& valid,
                                                   const Situation& situation) const override;
+  std::optional<bool> skip_optional_step(const std::vector<std::string>& chain) const override;
 
   /// The predicted success of `task_type` with these parameters over every node of that
   /// type (weighted by instances); nullopt when the model does not know the task.
@@ -65,6 +66,7 @@ class LearnedExperience : public ExperienceModels {
   std::optional<learners::ResidencePriors> priors_;
   std::map<std::string, learners::Mmvg> costmaps_;  // by costmap key ("TYPE", "TYPE@LOC")
   std::optional<learners::ExpectationModel> expectation_;
+  nlohmann::json prototypical_;  // prototypical_experience.json (null when absent)
 };
 
 }  // namespace autoexp::scenario::plans

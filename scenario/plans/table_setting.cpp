@@ -450,6 +450,20 @@ const Plan<Designator(const Designator&, const Designator&)> pick_up_object{
       return held;
     }};
 
+const Plan<void()> close_searched_containers{
+    kClosingSearchedContainers, {}, [] {
+      Robot& r = robot();
+      // With the free hand, from where the robot stands (left open if that fails).
+      const std::vector<std::string> open = r.open_containers();
+      for (const auto& container : open) {
+        const std::string arm = free_arm();
+        if (arm.empty()) break;
+        with_failure_handling(
+            [&] { close_container(container, arm); },
+            on<PlanFailure>("leave-open", [](const PlanFailure&) { return Recovery::kGiveUp; }));
+      }
+    }};
+
 const Plan<Designator(const Designator&)> fetch_object{
     "FetchingAnObject", {"object"}, [](const Designator& wanted) -> Designator {
       Robot& r = robot();
@@ -532,14 +546,14 @@ const Plan<Designator(const Designator&)> fetch_object{
           on<ManipulationFailure>("next-base-pose", next_base),
           on<ObjectNotFound>("next-base-pose", next_base));
       set_torso(r.config().torso_height);
-      // Close what the search opened, with the free hand (left open if that fails).
-      const std::vector<std::string> open = r.open_containers();
-      for (const auto& container : open) {
-        const std::string arm = free_arm();
-        if (arm.empty()) break;
-        with_failure_handling(
-            [&] { close_container(container, arm); },
-            on<PlanFailure>("leave-open", [](const PlanFailure&) { return Recovery::kGiveUp; }));
+      // Closing what the search opened is optional: a prototypical-experience strategy may
+      // leave it open (set-table closes it at the end), unless the context requires closing.
+      if (!r.open_containers().empty()) {
+        if (r.decisions().leave_out_step(kClosingSearchedContainers, "close-containers")) {
+          rtp("searched-containers", "left open");
+        } else {
+          close_searched_containers();
+        }
       }
       return held;
     }};

@@ -27,9 +27,15 @@ extern const Plan<Designator(const Designator&, const Designator&)> inspect_loca
 
 /// fetch-object ("FetchingAnObject"): searches the object unless the designator already has
 /// a perceived pose, then tries base poses and, at each, lazily the grasps of the valid arms
-/// (with_context "valid-arms") until one pick-up works; closes the containers it opened.
-/// Returns the designator of the held object (with "arm").
+/// (with_context "valid-arms") until one pick-up works; closes the containers it opened
+/// (close_searched_containers) unless a prototypical-experience strategy leaves them open and
+/// no "close-containers" constraint requires closing. Returns the designator of the held
+/// object (with "arm").
 extern const Plan<Designator(const Designator&)> fetch_object;
+
+/// The optional last step of fetching: closing what the search opened, with the free hand.
+inline constexpr const char* kClosingSearchedContainers = "ClosingSearchedContainers";
+extern const Plan<void()> close_searched_containers;
 
 /// One pick-up attempt ("PickingUpAnObject") with the action designator's "arm" and
 /// "grasp": open the gripper, pre-grasp, grasp, close, lift, carry. Abandoned, it releases

@@ -142,3 +142,57 @@ TEST_CASE("the PE reconstructs 2^optional paths, ranked by OSPT then LPFO") {
   CHECK(json.at("paths").size() == 5);
   CHECK(json.at("path_count") == 64);
 }
+
+namespace {
+/// Task types from the root down to the node with `id` in a PE's JSON form ({} when absent).
+bool chain_to(const nlohmann::json& node, int id, std::vector<std::string>& chain) {
+  for (const auto& c : node.at("children")) {
+    chain.push_back(c.at("task").get<std::string>());
+    if (c.at("node") == id || chain_to(c, id, chain)) return true;
+    chain.pop_back();
+  }
+  return false;
+}
+}  // namespace
+
+TEST_CASE("a PE strategy: leaving out an optional step ranks better when it saves time") {
+  const nlohmann::json json = cram_pe().to_json();
+  // CLOSE-LOCATION after placing (node 21) is optional and takes time: leaving the
+  // container open ranks better (the thesis's example of a PE strategy).
+  std::vector<std::string> close;
+  REQUIRE(chain_to(json.at("root"), 21, close));
+  CHECK(cram_pe().node(21)->optional);
+  CHECK(skipping_ranks_better(json, close) == std::optional<bool>(true));
+  // A step the robot never went on without has no strategy; nor has an unknown chain.
+  std::vector<std::string> first{json.at("root").at("children").at(0).at("task")};
+  CHECK_FALSE(cram_pe().node(json.at("root").at("children").at(0).at("node"))->optional);
+  CHECK(skipping_ranks_better(json, first) == std::nullopt);
+  CHECK(skipping_ranks_better(json, {"NO-SUCH-TASK"}) == std::nullopt);
+  CHECK(skipping_ranks_better(json, {}) == std::nullopt);
+}
+
+TEST_CASE("a PE strategy: an optional step that costs nothing is kept") {
+  // Parent P: a leaf A (2..3 s) and an optional leaf N that never failed and took no time.
+  auto leaf = [](int id, const std::string& task, double lo, double hi, bool optional,
+                 std::int64_t failures) {
+    return nlohmann::json{{"node", id},
+                          {"task", task},
+                          {"instances", 4},
+                          {"outcomes", {{"Success", 4 - failures}}},
+                          {"duration-confidence", {lo, hi}},
+                          {"optional", optional},
+                          {"children", nlohmann::json::array()}};
+  };
+  nlohmann::json parent = leaf(0, "P", 0, 0, false, 0);
+  parent["children"] =
+      nlohmann::json::array({leaf(1, "A", 2, 3, false, 0), leaf(2, "N", 0, 0, true, 0)});
+  nlohmann::json root = leaf(-1, "", 0, 0, false, 0);
+  root["children"] = nlohmann::json::array({parent});
+  nlohmann::json pe = {{"root", root}};
+  CHECK(skipping_ranks_better(pe, {"P", "N"}) == std::optional<bool>(false));
+  // Taking time, or failing, it ranks worse than leaving it out.
+  pe["root"]["children"][0]["children"][1] = leaf(2, "N", 0.5, 1, true, 0);
+  CHECK(skipping_ranks_better(pe, {"P", "N"}) == std::optional<bool>(true));
+  pe["root"]["children"][0]["children"][1] = leaf(2, "N", 0, 0, true, 1);
+  CHECK(skipping_ranks_better(pe, {"P", "N"}) == std::optional<bool>(true));
+}

@@ -16,10 +16,12 @@
 #include <set>
 #include <sstream>
 
+#include "learners/model_version.h"
 #include "recorder/episode_data.h"
 #include "recorder/export.h"
 #include "scenario/knowledge/knowledge.h"
 #include "scenario/plans/episode.h"
+#include "scenario/plans/table_setting.h"
 #include "scenario/world/scene_sampler.h"
 #include "test_episode.h"
 
@@ -183,6 +185,98 @@ TEST_CASE("table setting: a closed drawer is opened for a knife, searched, and c
   // (Whether the knife then reaches the table depends on the grasps the embodiment finds
   // into the drawer; the outcome is recorded either way.)
   CHECK(data.outcome == result.outcome);
+}
+
+/// The task types from the root down to context `c` of `data`, outermost first.
+std::vector<std::string> task_chain(const recorder::EpisodeData& data,
+                                    const recorder::ContextRecord& c) {
+  std::vector<std::string> chain;
+  for (const recorder::ContextRecord* at = &c; at;) {
+    chain.insert(chain.begin(), at->task_type);
+    const recorder::ContextRecord* parent = nullptr;
+    for (const auto& p : data.contexts) {
+      if (p.id == at->parent_id) parent = &p;
+    }
+    at = parent;
+  }
+  return chain;
+}
+
+TEST_CASE("table setting: a prototypical-experience strategy leaves the searched drawer open",
+          "[plans][episode][drawer][prototypical]") {
+  test::TempDir dir("pe-strategy");
+  // A spoon in the front half of the sink's top drawer (picked up from above).
+  auto spoon_in_drawer = [&](const std::string& out) {
+    EpisodeOptions options = small_episode(dir.path() / out, 9);
+    const KitchenLayout::Frame& inside = layout().region("drawer_sink_top");
+    const Vec3 front{inside.pos[0], inside.pos[1] - 0.06, inside.pos[2]};
+    options.scene = SceneSpec{};
+    options.scene->objects.push_back(
+        {"spoon_0", "spoon", "drawer_sink_top", front, inside.yaw, true, "needed"});
+    Task spoon;
+    spoon.object = {"spoon", "Spoon"};
+    spoon.destination = cup_task().destination;
+    spoon.destination.regions = {"right"};
+    options.tasks = std::vector<Task>{spoon};
+    options.context = {{"search-locations", {"drawer_sink_top"}}};
+    return options;
+  };
+  // Without models the drawer is closed right after the fetch, by an optional step.
+  const EpisodeResult closing = run_episode(spoon_in_drawer("heuristic"));
+  const recorder::EpisodeData heuristic = load(closing.episode_db);
+  INFO(closing.tasks.dump());
+  const auto searched = contexts_of(heuristic, kClosingSearchedContainers);
+  REQUIRE(searched.size() == 1);
+  REQUIRE(!heuristic.contexts.empty());
+  // A prototypical experience in which that step is optional and takes time (Table 5.3
+  // ranks the path without it first), as `autoexp learn` writes it.
+  const std::vector<std::string> chain = task_chain(heuristic, *searched.front());
+  nlohmann::json node = {{"node", static_cast<int>(chain.size()) - 1},
+                         {"task", chain.back()},
+                         {"instances", 3},
+                         {"outcomes", {{"Success", 3}}},
+                         {"duration-confidence", {6.0, 9.0}},
+                         {"optional", true},
+                         {"children", nlohmann::json::array()}};
+  for (int i = static_cast<int>(chain.size()) - 2; i >= -1; --i) {
+    nlohmann::json parent = {{"node", i},
+                             {"task", i < 0 ? std::string() : chain[static_cast<std::size_t>(i)]},
+                             {"instances", 3},
+                             {"outcomes", {{"Success", 3}}},
+                             {"duration-confidence", {0.0, 0.0}},
+                             {"optional", false}};
+    parent["children"] = nlohmann::json::array({node});
+    node = parent;
+  }
+  const std::filesystem::path models = dir.path() / "models" / "v1";
+  {
+    learners::ModelDirectoryWriter writer(models);
+    writer.write_json(
+        "prototypical_experience.json",
+        {{"format", "autoexp-prototypical-experience"}, {"version", 1}, {"root", node}});
+    writer.finish({{"name", "v1"}});
+  }
+  // With it the drawer stays open until the table is set; the choice is an RTP.
+  EpisodeOptions options = spoon_in_drawer("learned");
+  options.models = models;
+  const EpisodeResult learned = run_episode(options);
+  const recorder::EpisodeData data = load(learned.episode_db);
+  CHECK(contexts_of(data, kClosingSearchedContainers).empty());
+  const auto* fetch = test::find_context(data, "FetchingAnObject");
+  REQUIRE(fetch);
+  const auto* left = test::find_parameter(data, fetch->id, "searched-containers");
+  REQUIRE(left);
+  CHECK(std::get<std::string>(left->value) == "left open");
+  const auto closed = contexts_of(data, "ClosingAContainer");
+  REQUIRE(!closed.empty());
+  CHECK(closed.front()->start_sim >= *fetch->end_sim);
+  CHECK(learned.open_containers.empty());
+  // A context that requires closing wins over the strategy.
+  EpisodeOptions required = spoon_in_drawer("required");
+  required.models = models;
+  required.context["close-containers"] = true;
+  const recorder::EpisodeData closed_again = load(run_episode(required).episode_db);
+  CHECK(contexts_of(closed_again, kClosingSearchedContainers).size() == 1);
 }
 
 TEST_CASE("table setting: a spoon between two knives in a drawer is picked up from above",
