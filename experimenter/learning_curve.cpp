@@ -90,7 +90,7 @@ LearningCurve learning_curve(const std::vector<EpisodeInfo>& episodes) {
   std::map<std::int64_t, const EpisodeInfo*> by_id;
   for (const auto& e : episodes) by_id[e.id] = &e;
   for (const auto& version : order) {
-    std::vector<double> fb, fa, db, da, pb, pa, fd, dd;
+    std::vector<double> fb, fa, db, da, pb, pa, fd, dd, pd;
     for (const auto& e : episodes) {
       if (e.model_version != version || !e.is_control || !e.control_of || !finished(e)) continue;
       const auto original = by_id.find(*e.control_of);
@@ -101,6 +101,7 @@ LearningCurve learning_curve(const std::vector<EpisodeInfo>& episodes) {
       fd.push_back(fa.back() - fb.back());
       pb.push_back(placed_share(before));
       pa.push_back(placed_share(e));
+      pd.push_back(pa.back() - pb.back());
       if (before.duration_sim && e.duration_sim) {
         db.push_back(*before.duration_sim);
         da.push_back(*e.duration_sim);
@@ -119,9 +120,34 @@ LearningCurve learning_curve(const std::vector<EpisodeInfo>& episodes) {
     m.placed_after = mean_estimate(pa);
     m.failures_change = mean_estimate(fd);
     m.duration_change = mean_estimate(dd);
+    m.placed_change = mean_estimate(pd);
     curve.matched.push_back(m);
   }
   return curve;
+}
+
+std::vector<std::string> bar_verdict(const MatchedFigures& m) {
+  auto reduced = [&](const char* what, const Estimate& before, const Estimate& after,
+                     const Estimate& change, double bound, const char* format) {
+    const double ratio = before.value > 0 ? after.value / before.value : 1.0;
+    const bool met = ratio <= bound && change.high < 0;
+    return fmt::format(fmt::runtime(std::string("{}: ") + format + " -> " + format +
+                                    ", x{:.2f} (at most x{:.2f}), paired change {}: {}"),
+                       what, before.value, after.value, ratio, bound, interval(change, "{:+.1f}"),
+                       met ? "met" : "not met");
+  };
+  const bool higher = m.placed_after.value > m.placed_before.value;
+  const bool apart = m.placed_after.low > m.placed_before.high;
+  return {reduced("failures/episode", m.failures_before, m.failures_after, m.failures_change, 0.5,
+                  "{:.1f}"),
+          reduced("sim. duration s", m.duration_before, m.duration_after, m.duration_change, 0.8,
+                  "{:.0f}"),
+          fmt::format("tasks placed: {} -> {}, {}, paired change {}: {}",
+                      interval(m.placed_before, "{:.2f}"), interval(m.placed_after, "{:.2f}"),
+                      !higher ? "not higher"
+                      : apart ? "higher, the intervals apart"
+                              : "higher, the intervals overlap",
+                      interval(m.placed_change, "{:+.2f}"), higher && apart ? "met" : "not met")};
 }
 
 std::string format_learning_curve(const LearningCurve& curve) {
@@ -156,6 +182,10 @@ std::string format_learning_curve(const LearningCurve& curve) {
         interval(m.duration_after, "{:.0f}"), interval(m.duration_change, "{:+.0f}"),
         ratio(m.duration_after, m.duration_before), m.placed_before.value, m.placed_after.value);
   }
+  const MatchedFigures& last = curve.matched.back();
+  out += fmt::format("\nthe bar (issue 8), {} vs batch 0 on {} matched tasks:\n", last.batch,
+                     last.pairs);
+  for (const auto& line : bar_verdict(last)) out += "  " + line + "\n";
   return out;
 }
 

@@ -36,7 +36,13 @@ struct MatchedFigures {
   Estimate placed_before, placed_after;      ///< share of tasks placed
   Estimate failures_change;  ///< mean paired difference (after - before) per episode
   Estimate duration_change;  ///< mean paired difference, s
+  Estimate placed_change;    ///< mean paired difference of the share of tasks placed
 };
+
+/// Issue 8's bar for one batch against batch 0 on matched tasks: failures per episode at
+/// most 50 %, simulated duration at most 80 % (each with a paired interval that excludes 0),
+/// the share of tasks placed higher with intervals that do not overlap. One line each.
+std::vector<std::string> bar_verdict(const MatchedFigures& matched);
 
 struct LearningCurve {
   std::vector<BatchFigures> batches;    ///< batch order, then control rows

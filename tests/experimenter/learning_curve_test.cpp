@@ -60,11 +60,43 @@ TEST_CASE("learning curve: per batch figures and matched control pairs", "[learn
   CHECK(m.duration_change.value == Approx(-250.0));
   CHECK(m.placed_before.value == Approx(0.5));
   CHECK(m.placed_after.value == Approx(1.0));
+  CHECK(m.placed_change.value == Approx(0.5));
 
   const std::string text = format_learning_curve(curve);
   CHECK(text.find("batch 0") != std::string::npos);
   CHECK(text.find("v1 (control)") != std::string::npos);
   CHECK(text.find("matched") != std::string::npos);
+  // One pair: x0.60 failures is above the bar's x0.50.
+  CHECK(text.find("the bar (issue 8), v1 vs batch 0 on 1 matched tasks") != std::string::npos);
+  CHECK(text.find("failures/episode: 20.0 -> 12.0, x0.60 (at most x0.50)") != std::string::npos);
+}
+
+TEST_CASE("learning curve: the bar is met only with intervals that say so", "[learning-curve]") {
+  std::vector<EpisodeInfo> episodes;
+  for (int i = 0; i < 8; ++i) {
+    episodes.push_back(episode(i + 1, "", 40 + i, 1000 + 10 * i, i % 2, 4));
+    EpisodeInfo control = episode(i + 11, "v5", 10 + i % 3, 600 + 10 * i, 3 + i % 2, 4);
+    control.is_control = true;
+    control.control_of = i + 1;
+    episodes.push_back(control);
+  }
+  const LearningCurve curve = learning_curve(episodes);
+  REQUIRE(curve.matched.size() == 1);
+  std::vector<std::string> lines = bar_verdict(curve.matched.front());
+  REQUIRE(lines.size() == 3);
+  for (const auto& line : lines) {
+    INFO(line);
+    CHECK(line.size() > 4);
+    CHECK(line.substr(line.size() - 5) == ": met");
+  }
+  // Placed no more often than before: not met, whatever the intervals.
+  for (auto& e : episodes) {
+    if (e.is_control) e.tasks_placed = e.id % 2;
+  }
+  lines = bar_verdict(learning_curve(episodes).matched.front());
+  CHECK(lines[2].find("not higher") != std::string::npos);
+  CHECK(lines[2].find("not met") != std::string::npos);
+  CHECK(lines[0].substr(lines[0].size() - 5) == ": met");
 }
 
 TEST_CASE("learning curve: without control episodes it says there is nothing to match",
