@@ -201,8 +201,13 @@ Lazy<BasePoseCandidate> DecisionSources::base_poses(const Designator& target, do
   from_pose(target.properties().value("base-pose", nlohmann::json()), kFromTask);
   if (const nlohmann::json* c = context_constraint("base-pose")) from_pose(*c, kFromContext);
   const std::string type = target.text("type");
-  for (const auto& e :
-       experience_->base_poses(type, purpose, situation, *rng_, config_.base_samples)) {
+  // Where the object is picks the costmap learned at that location (standing in front of a
+  // counter differs from standing beside an open drawer).
+  Situation at = situation;
+  if (target.has("location") && !(at.is_object() && at.contains("location"))) {
+    at["location"] = target.text("location");
+  }
+  for (const auto& e : experience_->base_poses(type, purpose, at, *rng_, config_.base_samples)) {
     const BasePoseCandidate c =
         at_relative(x, y, e.distance, e.angle, e.yaw_offset, kFromExperience);
     if (!base_check_ || base_check_(c)) fixed.push_back(c);

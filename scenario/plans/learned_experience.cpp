@@ -113,17 +113,38 @@ std::vector<BasePoseCandidate> LearnedExperience::base_poses(const std::string& 
     if (it == costmaps_.end()) return out;
     model = &it->second;
   }
-  // Oversample, keep the densest.
-  std::vector<std::pair<double, std::vector<double>>> samples;
+  // Oversample; keep the samples whose grasp the expectation model predicts to succeed most
+  // often (Algorithm 5.6: the costmap says where grasps succeeded, not how often they failed
+  // there), the densest first among equals.
+  struct Sample {
+    double success = 0, density = 0;
+    std::vector<double> pose;
+  };
+  std::vector<Sample> samples;
   const int n = count * std::max(1, config_.oversampling);
   for (int i = 0; i < n; ++i) {
-    std::vector<double> s = model->sample(rng);
-    samples.emplace_back(model->density(s), std::move(s));
+    Sample s;
+    s.pose = model->sample(rng);
+    s.density = model->density(s.pose);
+    learners::ParameterValues params{{"object-type", object_type},
+                                     {"robot-object-distance", s.pose[0]}};
+    if (situation.is_object() && situation.contains("location") &&
+        situation["location"].is_string()) {
+      params.emplace("location", situation["location"].get<std::string>());
+    }
+    if (s.pose.size() > 2) {
+      // The grasp's own angle RTP is the object's bearing in the robot frame.
+      params.emplace("robot-object-angle", -s.pose[2]);
+      params.emplace("base-yaw-offset", s.pose[2]);
+    }
+    s.success = predicted_success(config_.grasp_task, params).value_or(0.0);
+    samples.push_back(std::move(s));
   }
-  std::stable_sort(samples.begin(), samples.end(),
-                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::stable_sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) {
+    return a.success != b.success ? a.success > b.success : a.density > b.density;
+  });
   for (int i = 0; i < count && i < static_cast<int>(samples.size()); ++i) {
-    const auto& s = samples[static_cast<std::size_t>(i)].second;
+    const auto& s = samples[static_cast<std::size_t>(i)].pose;
     BasePoseCandidate c;
     c.distance = s[0];
     c.angle = s[1];

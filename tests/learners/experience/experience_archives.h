@@ -86,9 +86,10 @@ inline void write_fetch_archive(const std::filesystem::path& file, int episodes,
 /// within [0.5, 0.8] and the direction within 0.8 rad of the preferred one — and, for plates, only
 /// with a side grasp (arm and grasp type are drawn at random, annotated as RTPs "arm" and
 /// "grasp-type"). A failed grasp is caught by a WithFailureHandling context and retried from a new
-/// pose ("next-base-pose"), at most 3 times.
+/// pose ("next-base-pose"), at most 3 times. The grasps record their own distance as 0 (the
+/// costmaps read the fetch's) unless `grasp_records_distance`.
 inline void write_tablesetting_archive(const std::filesystem::path& file, int episodes,
-                                       std::uint64_t seed) {
+                                       std::uint64_t seed, bool grasp_records_distance = false) {
   const double kPi = 3.14159265358979323846;
   Rng rng(seed);
   double now = 0;
@@ -138,7 +139,9 @@ inline void write_tablesetting_archive(const std::filesystem::path& file, int ep
         const std::string arm = rng.bernoulli(0.5) ? "left" : "right";
         const std::string grasp = rng.bernoulli(0.5) ? "top" : "side";
         auto pick = handling.child("PickingUpAnObject");
-        pick.rtp("object-type", type).rtp("location", at).rtp("robot-object-distance", 0.0);
+        pick.rtp("object-type", type)
+            .rtp("location", at)
+            .rtp("robot-object-distance", grasp_records_distance ? distance : 0.0);
         pick.rtp("arm", arm).rtp("grasp-type", grasp);
         now += 3;
         double diff = std::fabs(angle - preferred(at));

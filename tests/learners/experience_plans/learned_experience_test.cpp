@@ -35,6 +35,21 @@ const Learned& learned() {
   return l;
 }
 
+/// The same memories, with the grasps' own distance recorded (what the expectation model
+/// learns the grasp outcome from).
+struct LearnedWithDistances {
+  learners::test::ScratchDir dir;
+  std::filesystem::path models;
+  LearnedWithDistances() {
+    learners::test::write_tablesetting_archive(dir / "archive.db", 80, 5, true);
+    learners::LearnOptions o;
+    o.archive = (dir / "archive.db").string();
+    models = dir / "v1";
+    o.out = models.string();
+    learners::learn_models(o);
+  }
+};
+
 }  // namespace
 
 TEST_CASE("learned residence priors order the search") {
@@ -61,6 +76,56 @@ TEST_CASE("learned base poses come from the successful grasps' costmap") {
   }
   CHECK(models->base_poses("cup", "look", {}, rng, 6).empty());
   CHECK(models->base_poses("spoon", "grasp", {}, rng, 6).empty());
+}
+
+TEST_CASE("a fetch's base poses come from the costmap of the object's location") {
+  // The archive's cups were grasped from the front of the cupboard (direction 0) and of the
+  // counter (direction -pi/2): the type's costmap mixes both, each location's has one.
+  const auto models = LearnedExperience::load(learned().models);
+  const autoexp::scenario::KnowledgeBase kb =
+      autoexp::scenario::KnowledgeBase::load(autoexp::scenario::KnowledgeBase::default_dir());
+  autoexp::Rng rng(7);
+  DecisionSources decisions(kb, *models, rng);
+  auto experience_angles = [&](const Designator& target) {
+    std::vector<double> angles;
+    Lazy<BasePoseCandidate> poses = decisions.base_poses(target, 0.0, 0.0, "grasp", {});
+    while (poses.has_solutions()) {
+      const BasePoseCandidate c = poses.next_solution();
+      if (c.source == kFromExperience) angles.push_back(c.angle);
+    }
+    return angles;
+  };
+  const auto counter =
+      experience_angles(Designator::object({{"type", "cup"}, {"location", "counter"}}));
+  REQUIRE(counter.size() >= 4);
+  for (double a : counter) CHECK(std::abs(a + M_PI / 2) < 1.3);
+  const auto cupboard =
+      experience_angles(Designator::object({{"type", "cup"}, {"location", "cupboard"}}));
+  REQUIRE(cupboard.size() >= 4);
+  for (double a : cupboard) CHECK(std::abs(a) < 1.3);
+}
+
+TEST_CASE("learned base poses are the costmap's samples predicted to succeed most") {
+  static const LearnedWithDistances learned_distances;
+  LearnedExperienceConfig config;
+  config.oversampling = 12;
+  const auto models = LearnedExperience::load(learned_distances.models, config);
+  // Grasps succeeded between 0.5 and 0.8 m: the model predicts that.
+  auto success = [&](double distance) {
+    return models
+        ->predicted_success(
+            "PickingUpAnObject",
+            {{"object-type", "cup"}, {"location", "cupboard"}, {"robot-object-distance", distance}})
+        .value_or(-1);
+  };
+  CHECK(success(0.65) > success(0.88) + 0.3);
+  autoexp::Rng rng(11);
+  const auto poses = models->base_poses("cup", "grasp", {{"location", "cupboard"}}, rng, 6);
+  REQUIRE(poses.size() == 6);
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    CHECK(success(poses[i].distance) >= success(0.65) - 1e-9);
+    if (i > 0) CHECK(success(poses[i - 1].distance) >= success(poses[i].distance) - 1e-9);
+  }
 }
 
 TEST_CASE("the expectation model ranks grasps by predicted success") {
