@@ -101,11 +101,13 @@ std::vector<BasePoseCandidate> LearnedExperience::base_poses(const std::string& 
   std::vector<BasePoseCandidate> out;
   if (purpose != "grasp" || count <= 0) return out;
   // The most specific costmap: at the object's location when the situation names it.
+  const std::string location =
+      situation.is_object() && situation.contains("location") && situation["location"].is_string()
+          ? situation["location"].get<std::string>()
+          : std::string();
   const learners::Mmvg* model = nullptr;
-  if (situation.is_object() && situation.contains("location") &&
-      situation["location"].is_string()) {
-    auto it = costmaps_.find(
-        learners::costmap_key(object_type, situation["location"].get<std::string>()));
+  if (!location.empty()) {
+    auto it = costmaps_.find(learners::costmap_key(object_type, location));
     if (it != costmaps_.end()) model = &it->second;
   }
   if (!model) {
@@ -128,10 +130,7 @@ std::vector<BasePoseCandidate> LearnedExperience::base_poses(const std::string& 
     s.density = model->density(s.pose);
     learners::ParameterValues params{{"object-type", object_type},
                                      {"robot-object-distance", s.pose[0]}};
-    if (situation.is_object() && situation.contains("location") &&
-        situation["location"].is_string()) {
-      params.emplace("location", situation["location"].get<std::string>());
-    }
+    if (!location.empty()) params.emplace("location", location);
     if (s.pose.size() > 2) {
       // The grasp's own angle RTP is the object's bearing in the robot frame.
       params.emplace("robot-object-angle", -s.pose[2]);
