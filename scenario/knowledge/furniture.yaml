@@ -107,11 +107,14 @@ containers:
 # Places where objects can reside. `site` is a box site of the model: its centre lies on the
 # supporting surface and its half extents `extent` (x, y) bound where object centres may go
 # (inside a container the site moves with the drawer). `clearance` is the largest object height that
-# fits; `container` is empty for open surfaces.
+# fits; `container` is empty for open surfaces. Counter tops and fridge shelves hold things in
+# their front 0.30 m (as the island does): behind that band an object lies 0.75–0.95 m from
+# the nearest free floor, beyond the arm's reach from any base pose, so no experience could
+# teach the robot where to stand for it.
 locations:
-  sink_area: {label: SinkArea, furniture: sink_counter, site: sink_area_surface, extent: [0.56, 0.255], clearance: 0.6}
-  sink_counter_left: {label: CounterTop, furniture: sink_counter, site: sink_counter_left_surface, extent: [0.26, 0.255], clearance: 0.6}
-  sink_counter_middle: {label: CounterTop, furniture: sink_counter, site: sink_counter_middle_surface, extent: [0.26, 0.255], clearance: 0.6}
+  sink_area: {label: SinkArea, furniture: sink_counter, site: sink_area_surface, extent: [0.56, 0.15], clearance: 0.6}
+  sink_counter_left: {label: CounterTop, furniture: sink_counter, site: sink_counter_left_surface, extent: [0.26, 0.15], clearance: 0.6}
+  sink_counter_middle: {label: CounterTop, furniture: sink_counter, site: sink_counter_middle_surface, extent: [0.26, 0.15], clearance: 0.6}
   island_left: {label: KitchenIsland, furniture: island, site: island_left_surface, extent: [0.36, 0.15], clearance: 0.6}
   island_right: {label: KitchenIsland, furniture: island, site: island_right_surface, extent: [0.36, 0.15], clearance: 0.6}
   meal_table: {label: MealTable, furniture: meal_table, site: meal_table_surface, extent: [0.65, 0.35], clearance: 0.6}
@@ -122,9 +125,9 @@ locations:
   drawer_sink_bottom: {label: Drawer, furniture: sink_counter, site: drawer_sink_bottom_interior, extent: [0.245, 0.24], container: drawer_sink_bottom, clearance: 0.3}
   # (The dishwasher's rack is no location: behind the drop-down door it lies out of the arm's
   # reach from any base pose, and the open door blocks the way along the counter.)
-  fridge_bottom_shelf: {label: Fridge, furniture: fridge, site: fridge_bottom_shelf, extent: [0.24, 0.25], container: fridge, clearance: 0.34}
-  fridge_middle_shelf: {label: Fridge, furniture: fridge, site: fridge_middle_shelf, extent: [0.24, 0.25], container: fridge, clearance: 0.32}
-  fridge_top_shelf: {label: Fridge, furniture: fridge, site: fridge_top_shelf, extent: [0.24, 0.25], container: fridge, clearance: 0.52}
+  fridge_bottom_shelf: {label: Fridge, furniture: fridge, site: fridge_bottom_shelf, extent: [0.15, 0.25], container: fridge, clearance: 0.34}
+  fridge_middle_shelf: {label: Fridge, furniture: fridge, site: fridge_middle_shelf, extent: [0.15, 0.25], container: fridge, clearance: 0.32}
+  fridge_top_shelf: {label: Fridge, furniture: fridge, site: fridge_top_shelf, extent: [0.15, 0.25], container: fridge, clearance: 0.52}
   island_drawer_left: {label: Drawer, furniture: island, site: island_drawer_left_interior, extent: [0.345, 0.245], container: island_drawer_left, clearance: 0.15}
   island_drawer_right: {label: Drawer, furniture: island, site: island_drawer_right_interior, extent: [0.345, 0.245], container: island_drawer_right, clearance: 0.15}
 

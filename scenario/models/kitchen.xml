@@ -77,7 +77,7 @@
       <geom name="cupboard_back_panel" type="box" pos="-2.1 2.455 0.47" size="0.29 0.005 0.35"/>
       <site name="cupboard_bottom_shelf" class="region" pos="-2.1 2.185 0.12" size="0.26 0.235 0.002"/>
       <site name="cupboard_top_shelf" class="region" pos="-2.1 2.19 0.47" size="0.26 0.23 0.002"/>
-      <site name="sink_counter_left_surface" class="region" pos="-2.1 2.195 0.86" size="0.26 0.255 0.002"/>
+      <site name="sink_counter_left_surface" class="region" pos="-2.1 2.09 0.86" size="0.26 0.15 0.002"/>
       <!-- hinged on the drawer side: the door swings open into the free floor, not towards the fridge -->
       <body name="cupboard_door" pos="-1.805 1.88 0.11" childclass="articulated">
         <joint name="cupboard_door_joint" type="hinge" axis="0 0 1" range="0 2.0" damping="2" frictionloss="0.5" armature="0.2"/>
@@ -94,7 +94,7 @@
       <geom name="drawer_column_back" type="box" pos="-1.5 2.48 0.46" size="0.3 0.02 0.36" class="decor" rgba="0.93 0.93 0.9 1"/>
       <geom name="drawer_column_side_w" type="box" pos="-1.8 2.18 0.46" size="0.01 0.28 0.36" class="decor"/>
       <geom name="drawer_column_side_e" type="box" pos="-1.2 2.18 0.46" size="0.01 0.28 0.36" class="decor"/>
-      <site name="sink_counter_middle_surface" class="region" pos="-1.5 2.195 0.86" size="0.26 0.255 0.002"/>
+      <site name="sink_counter_middle_surface" class="region" pos="-1.5 2.09 0.86" size="0.26 0.15 0.002"/>
       <body name="drawer_sink_top" pos="-1.5 1.9 0.68" childclass="articulated">
         <joint name="drawer_sink_top_joint" type="slide" axis="0 -1 0" range="0 0.340" damping="20" frictionloss="2" armature="1"/>
         <geom name="drawer_sink_top_front" type="box" pos="0 -0.01 0.06" size="0.29 0.01 0.06" rgba="0.88 0.87 0.82 1"/>
@@ -181,7 +181,7 @@
       <geom name="cabinet_1_knob" type="box" pos="0.7 1.865 0.7" size="0.01 0.015 0.05" class="decor" rgba="0.25 0.25 0.27 1"/>
     </body>
     <body name="sink_area" childclass="furniture">
-      <site name="sink_area_surface" class="region" pos="0.6 2.195 0.86" size="0.56 0.255 0.002"/>
+      <site name="sink_area_surface" class="region" pos="0.6 2.09 0.86" size="0.56 0.15 0.002"/>
     </body>
     <!-- fridge on the west wall: x -3.0..-2.35, y 0.4..1.1, 1.75 m tall, door hinged at its south edge -->
     <body name="fridge" childclass="furniture">
@@ -196,9 +196,9 @@
       <geom name="fridge_floor" type="box" pos="-2.655 0.75 0.39" size="0.295 0.3 0.01" rgba="0.85 0.9 0.95 1"/>
       <geom name="fridge_shelf_1" type="box" pos="-2.665 0.75 0.77" size="0.285 0.3 0.01" rgba="0.8 0.88 0.95 1"/>
       <geom name="fridge_shelf_2" type="box" pos="-2.665 0.75 1.13" size="0.285 0.3 0.01" rgba="0.8 0.88 0.95 1"/>
-      <site name="fridge_bottom_shelf" class="region" pos="-2.66 0.75 0.4" size="0.24 0.25 0.002"/>
-      <site name="fridge_middle_shelf" class="region" pos="-2.66 0.75 0.78" size="0.24 0.25 0.002"/>
-      <site name="fridge_top_shelf" class="region" pos="-2.66 0.75 1.14" size="0.24 0.25 0.002"/>
+      <site name="fridge_bottom_shelf" class="region" pos="-2.57 0.75 0.4" size="0.15 0.25 0.002"/>
+      <site name="fridge_middle_shelf" class="region" pos="-2.57 0.75 0.78" size="0.15 0.25 0.002"/>
+      <site name="fridge_top_shelf" class="region" pos="-2.57 0.75 1.14" size="0.15 0.25 0.002"/>
       <body name="fridge_door" pos="-2.355 0.405 0.02" childclass="articulated">
         <joint name="fridge_door_joint" type="hinge" axis="0 0 -1" range="0 2.0" damping="3" frictionloss="1" armature="0.5"/>
         <geom name="fridge_door_panel_0" type="box" pos="0.0225 0.345 0.43" size="0.0225 0.345 0.43" rgba="0.95 0.95 0.96 1"/>

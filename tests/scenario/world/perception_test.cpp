@@ -21,12 +21,12 @@ const KnowledgeBase& kb() {
 SceneSpec counter_scene(double occluder_dx) {
   SceneSpec spec;
   spec.robot_start = {0.6, 1.15, M_PI / 2};
-  spec.objects.push_back({"cup_0", "cup", "sink_area", {0.6, 2.3, 0.8605}, 0.0, true, "needed"});
+  spec.objects.push_back({"cup_0", "cup", "sink_area", {0.6, 2.2, 0.8605}, 0.0, true, "needed"});
   if (!std::isnan(occluder_dx)) {
     spec.objects.push_back({"muesli_box_0",
                             "muesli_box",
                             "sink_area",
-                            {0.6 + occluder_dx, 2.05, 0.8605},
+                            {0.6 + occluder_dx, 1.99, 0.8605},
                             0.0,
                             false,
                             "needed"});
@@ -40,7 +40,7 @@ TEST_CASE("world: an object behind another is not seen, a partly hidden one is",
           "[world][perception]") {
   {
     World w(kb(), counter_scene(NAN));
-    w.point_head({0.6, 2.3, 0.9});
+    w.point_head({0.6, 2.2, 0.9});
     Perception p(w, 1);
     CHECK(p.visible_fraction("cup_0") > 0.9);
     const auto seen = p.see(PerceptionQuery::of_type("cup"));
@@ -49,7 +49,7 @@ TEST_CASE("world: an object behind another is not seen, a partly hidden one is",
   }
   {
     World w(kb(), counter_scene(0.0));
-    w.point_head({0.6, 2.3, 0.9});
+    w.point_head({0.6, 2.2, 0.9});
     Perception p(w, 1);
     CHECK(p.visible_fraction("cup_0") == 0.0);
     CHECK(p.see(PerceptionQuery::of_type("Cup")).empty());
@@ -57,7 +57,7 @@ TEST_CASE("world: an object behind another is not seen, a partly hidden one is",
   }
   {
     World w(kb(), counter_scene(0.11));  // the box covers part of the cup
-    w.point_head({0.6, 2.3, 0.9});
+    w.point_head({0.6, 2.2, 0.9});
     Perception p(w, 1);
     const double f = p.visible_fraction("cup_0");
     CHECK(f > 0.0);
@@ -92,7 +92,7 @@ TEST_CASE("world: objects in a closed drawer are not seen until it is opened",
 
 TEST_CASE("world: what is outside the field of view is not seen", "[world][perception]") {
   World w(kb(), counter_scene(NAN));
-  w.point_head({0.6, 2.3, 0.9});
+  w.point_head({0.6, 2.2, 0.9});
   Perception p(w, 1);
   REQUIRE(p.visible_fraction("cup_0") > 0.5);
   w.point_head({0.6, -1.0, 0.9});  // look behind
@@ -101,7 +101,7 @@ TEST_CASE("world: what is outside the field of view is not seen", "[world][perce
 
 TEST_CASE("world: perception noise and false negatives are seeded", "[world][perception]") {
   World w(kb(), counter_scene(NAN));
-  w.point_head({0.6, 2.3, 0.9});
+  w.point_head({0.6, 2.2, 0.9});
   const Vec3 truth = w.object_pose("cup_0").position;
   Perception a(w, 42), b(w, 42), c(w, 43);
   nlohmann::json ja = nlohmann::json::array(), jb = ja, jc = ja;
