@@ -21,10 +21,12 @@ std::map<std::string, std::string> situation_labels(const Situation& situation) 
   return out;
 }
 
-// Candidates reordered by predicted success (stable), hopeless ones dropped unless all are.
+// Candidates reordered by predicted success (stable); hopeless ones (below `min_success`) are
+// dropped unless all are, or kept last with `keep_hopeless` (for candidates the plan still
+// filters by what it sees: a hopeless one may be the only feasible one).
 template <typename T>
 std::vector<T> rank(const std::vector<T>& valid, const std::vector<std::optional<double>>& success,
-                    double min_success) {
+                    double min_success, bool keep_hopeless = false) {
   std::vector<std::size_t> order(valid.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   bool any_known = false;
@@ -33,12 +35,10 @@ std::vector<T> rank(const std::vector<T>& valid, const std::vector<std::optional
   auto value = [&](std::size_t i) { return success[i].value_or(1.0); };
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return value(a) > value(b); });
+  const bool all_hopeless = order.empty() || value(order.front()) < min_success;
   std::vector<T> out;
   for (std::size_t i : order) {
-    if (value(i) >= min_success) out.push_back(valid[i]);
-  }
-  if (out.empty()) {
-    for (std::size_t i : order) out.push_back(valid[i]);
+    if (keep_hopeless || all_hopeless || value(i) >= min_success) out.push_back(valid[i]);
   }
   return out;
 }
@@ -190,7 +190,8 @@ std::vector<PlacementCandidate> LearnedExperience::rank_placements(
                                                              {"placement-y", p.y},
                                                              {"placement-yaw", p.yaw}}));
   }
-  return rank(valid, success, config_.min_success);
+  // The plan filters these by free space afterwards.
+  return rank(valid, success, config_.min_success, true);
 }
 
 }  // namespace autoexp::scenario::plans

@@ -87,9 +87,12 @@ inline void write_fetch_archive(const std::filesystem::path& file, int episodes,
 /// with a side grasp (arm and grasp type are drawn at random, annotated as RTPs "arm" and
 /// "grasp-type"). A failed grasp is caught by a WithFailureHandling context and retried from a new
 /// pose ("next-base-pose"), at most 3 times. The grasps record their own distance as 0 (the
-/// costmaps read the fetch's) unless `grasp_records_distance`.
+/// costmaps read the fetch's) unless `grasp_records_distance`. With `places`, every fetched object
+/// is then put down (PlacingAnObject) at a spot drawn in [-0.2, 0.2]²: it stays there only
+/// where placement-x < 0.
 inline void write_tablesetting_archive(const std::filesystem::path& file, int episodes,
-                                       std::uint64_t seed, bool grasp_records_distance = false) {
+                                       std::uint64_t seed, bool grasp_records_distance = false,
+                                       bool places = false) {
   const double kPi = 3.14159265358979323846;
   Rng rng(seed);
   double now = 0;
@@ -160,6 +163,19 @@ inline void write_tablesetting_archive(const std::filesystem::path& file, int ep
       if (grasped) {
         handling.succeed();
         fetch.succeed();
+        if (places) {
+          const double x = rng.uniform(-0.2, 0.2), y = rng.uniform(-0.2, 0.2);
+          auto place = top.child("PlacingAnObject");
+          place.rtp("object-type", type).rtp("placement-x", x).rtp("placement-y", y);
+          place.rtp("placement-yaw", 0.0);
+          now += 2;
+          if (x < 0) {
+            place.succeed();
+          } else {
+            place.fail("ManipulationFailed");
+            all = false;
+          }
+        }
       } else {
         handling.end(false, "ManipulationPoseUnreachable");
         fetch.end(false, "ManipulationPoseUnreachable");

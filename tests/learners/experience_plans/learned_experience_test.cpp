@@ -50,6 +50,20 @@ struct LearnedWithDistances {
   }
 };
 
+/// The same memories, each fetched object then put down (kept only where placement-x < 0).
+struct LearnedWithPlacing {
+  learners::test::ScratchDir dir;
+  std::filesystem::path models;
+  LearnedWithPlacing() {
+    learners::test::write_tablesetting_archive(dir / "archive.db", 80, 5, false, true);
+    learners::LearnOptions o;
+    o.archive = (dir / "archive.db").string();
+    models = dir / "v1";
+    o.out = models.string();
+    learners::learn_models(o);
+  }
+};
+
 }  // namespace
 
 TEST_CASE("learned residence priors order the search") {
@@ -146,6 +160,27 @@ TEST_CASE("the expectation model ranks grasps by predicted success") {
   REQUIRE(side.has_value());
   CHECK(*side > *top);
   CHECK_FALSE(models->predicted_success("Dancing", {}).has_value());
+}
+
+TEST_CASE("placements predicted to fail come last and are not dropped", "[placing]") {
+  // The plan filters the ranked spots by free space afterwards: a spot the model gives up on
+  // may be the only free one (the search space is never closed for good).
+  const LearnedWithPlacing placing;
+  const auto models = LearnedExperience::load(placing.models);
+  const auto hopeless = models->predicted_success(
+      "PlacingAnObject", {{"object-type", "cup"}, {"placement-x", 0.15}, {"placement-y", 0.0}});
+  REQUIRE(hopeless.has_value());
+  REQUIRE(*hopeless < 0.05);
+  const std::vector<PlacementCandidate> drawn = {{0.15, 0.0, 0.0, kFromHeuristic},
+                                                 {-0.15, 0.1, 0.0, kFromHeuristic},
+                                                 {0.1, -0.1, 0.0, kFromHeuristic},
+                                                 {-0.1, -0.1, 0.0, kFromHeuristic}};
+  const auto ranked = models->rank_placements("cup", drawn, {});
+  REQUIRE(ranked.size() == drawn.size());
+  CHECK(ranked[0].x < 0);
+  CHECK(ranked[1].x < 0);
+  CHECK(ranked[2].x > 0);
+  CHECK(ranked[3].x > 0);
 }
 
 TEST_CASE("load_experience_models reads a model version and reports bad ones") {
