@@ -16,7 +16,9 @@ namespace {
 struct Counts {
   long tried = 0;
   long recovered = 0;
-  long repeated = 0;  ///< retries that failed at the same node again
+  long repeated = 0;   ///< retries that failed at the same node again
+  long escalated = 0;  ///< tries after which the construct was left by a failure after all
+  long tried_with_escalation = 0;  ///< the tries of memories that record "escalated"
 };
 
 struct MergedNode {
@@ -52,15 +54,22 @@ std::string learned_strategy(const MergedNode& node, const TaxonomyLearningOptio
     return alternatives > 1 ? best->first : std::string();  // the proven one, if there is a choice
   // Everything judged is futile here: try an alternative not judged yet, else hand the
   // failure to the parent at once — but only where the strategies kept repeating the same
-  // failure. A strategy that moves on (next location) or gives up (give up the task) is not
-  // credited when a later step succeeds, and escalating it would end the search or the
-  // whole table instead.
+  // failure, or where the construct let a failure out after (nearly) every try anyway. A
+  // strategy that moves on (next location) or gives up (give up the task) is not credited
+  // when a later step succeeds, and escalating it would end the search or the whole table
+  // instead: there the construct mostly does not escalate.
   if (least_tried) return least_tried->first;
+  bool all_repeat = true, all_escalated = true;
   for (const auto& [name, c] : node.strategies) {
     if (name == "escalate" || c.tried < options.min_tries) continue;
-    if (2 * c.repeated < c.tried) return {};
+    if (2 * c.repeated < c.tried) all_repeat = false;
+    const long kept = c.tried_with_escalation - c.escalated;  // tries the construct survived
+    const double kept_rate =
+        (static_cast<double>(kept) + 1.0) / (static_cast<double>(c.tried_with_escalation) + 2.0);
+    if (c.tried_with_escalation < options.min_tries || kept_rate >= options.hopeless_rate)
+      all_escalated = false;
   }
-  return "escalate";
+  return all_repeat || all_escalated ? "escalate" : std::string();
 }
 
 // Reads an integer field of a recorded taxonomy node.
@@ -116,6 +125,10 @@ nlohmann::json learn_failure_taxonomy(const ExperienceSet& set,
           m.strategies[name].tried += count_field(stats, "tried", where);
           m.strategies[name].recovered += count_field(stats, "recovered", where);
           m.strategies[name].repeated += count_field(stats, "repeated", where);
+          if (stats.contains("escalated")) {
+            m.strategies[name].escalated += count_field(stats, "escalated", where);
+            m.strategies[name].tried_with_escalation += count_field(stats, "tried", where);
+          }
         }
       }
     }
@@ -126,7 +139,10 @@ nlohmann::json learn_failure_taxonomy(const ExperienceSet& set,
     const MergedNode& n = nodes[i];
     nlohmann::json strategies = nlohmann::json::object();
     for (const auto& [name, c] : n.strategies)
-      strategies[name] = {{"tried", c.tried}, {"recovered", c.recovered}, {"repeated", c.repeated}};
+      strategies[name] = {{"tried", c.tried},
+                          {"recovered", c.recovered},
+                          {"repeated", c.repeated},
+                          {"escalated", c.escalated}};
     const std::string learned = learned_strategy(n, options);
     list.push_back(
         {{"id", i},
@@ -142,6 +158,7 @@ nlohmann::json learn_failure_taxonomy(const ExperienceSet& set,
           {"learned",
            {{"min_tries", options.min_tries},
             {"futile_rate", options.futile_rate},
+            {"hopeless_rate", options.hopeless_rate},
             {"episodes", set.memories.size()}}},
           {"nodes", std::move(list)}};
 }

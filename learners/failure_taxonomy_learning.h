@@ -6,10 +6,11 @@
 //  - several strategies were tried there: the one that recovered best of those tried often
 //    enough to judge;
 //  - every strategy judged there failed to recover: one not judged yet; else, where those
-//    retries mostly failed at the same node again, "escalate", so the plan hands the failure
-//    to its parent at once instead of repeating a futile retry (looking again at a place
-//    where the object never turned up on a second look, one more base pose where no base
-//    pose ever reached the object).
+//    retries mostly failed at the same node again, or where the construct that tried them
+//    was left by a failure after (nearly) every try anyway, "escalate", so the plan hands the
+//    failure to its parent at once instead of a futile retry (looking again at a place where
+//    the object never turned up on a second look, one more base pose where no base pose ever
+//    reached the object, searching the whole kitchen for a second milk box).
 // Unseen nodes keep the plans' own handlers: the search space is not closed for them.
 #pragma once
 
@@ -23,6 +24,9 @@ namespace autoexp::learners {
 struct TaxonomyLearningOptions {
   long min_tries = 6;         ///< tries of a strategy at a node before it is judged
   double futile_rate = 0.15;  ///< Laplace recovery rate (r+1)/(t+2) below which it is futile
+  /// Laplace rate of tries after which the construct did not let a failure out, below which
+  /// escalating at once loses (almost) nothing.
+  double hopeless_rate = 0.10;
 };
 
 /// The merged taxonomy with learned strategies, in the plans' format

@@ -13,6 +13,12 @@ std::string owner_task() {
 HandlingScope::HandlingScope()
     : owner_(owner_task()), frame_(PlanRuntime::current(), "WithFailureHandling", true) {}
 
+HandlingScope::~HandlingScope() {
+  if (settled_) return;
+  FailureTaxonomy& taxonomy = frame_.runtime().taxonomy();
+  for (const auto& [node, strategy] : tried_) taxonomy.record_escalation(node, strategy);
+}
+
 std::optional<std::string> HandlingScope::caught(const PlanFailure& failure) {
   frame_.failure_leaving(failure, false);
   frame_.caught(failure);
@@ -34,6 +40,7 @@ void HandlingScope::handling(const PlanFailure& failure, const std::string& stra
   (void)failure;
   pending_strategy_ = strategy;
   frame_.runtime().taxonomy().record_try(pending_node_, strategy);
+  tried_.emplace_back(pending_node_, strategy);
   frame_.annotate(recorder::ParameterKind::kAnnotation, "strategy", strategy);
 }
 
@@ -46,6 +53,7 @@ void HandlingScope::escalate(const PlanFailure& failure) {
 void HandlingScope::retrying() { ++attempts_; }
 
 void HandlingScope::gave_up() {
+  settled_ = true;
   pending_node_ = -1;
   frame_.annotate(recorder::ParameterKind::kAnnotation, "gave-up", true);
   frame_.annotate(recorder::ParameterKind::kAnnotation, "attempts", attempts_);
@@ -55,6 +63,7 @@ void HandlingScope::succeeded() {
   if (pending_node_ >= 0 && !pending_strategy_.empty()) {
     frame_.runtime().taxonomy().record_recovery(pending_node_, pending_strategy_);
   }
+  settled_ = true;
   pending_node_ = -1;
   frame_.annotate(recorder::ParameterKind::kAnnotation, "attempts", attempts_);
 }

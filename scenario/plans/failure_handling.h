@@ -14,6 +14,7 @@
 #include <tuple>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "scenario/plans/plan.h"
 
@@ -66,6 +67,11 @@ namespace internal {
 class HandlingScope {
  public:
   HandlingScope();
+  /// Left by a failure (escalated or unhandled): every strategy tried here changed nothing
+  /// for the enclosing plan, counted in the taxonomy.
+  ~HandlingScope();
+  HandlingScope(const HandlingScope&) = delete;
+  HandlingScope& operator=(const HandlingScope&) = delete;
   PlanFrame& frame() { return frame_; }
   /// Records the catch, matches the taxonomy and returns the taxonomy's strategy, if any.
   std::optional<std::string> caught(const PlanFailure& failure);
@@ -86,6 +92,8 @@ class HandlingScope {
   int attempts_ = 1;
   int pending_node_ = -1;
   std::string pending_strategy_;
+  std::vector<std::pair<int, std::string>> tried_;  // (node, strategy) of every try here
+  bool settled_ = false;                            // succeeded or gave up
 };
 
 template <typename F>

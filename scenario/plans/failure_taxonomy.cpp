@@ -107,6 +107,12 @@ void FailureTaxonomy::record_repeat(int node, const std::string& strategy) {
   }
 }
 
+void FailureTaxonomy::record_escalation(int node, const std::string& strategy) {
+  for (int n = node; n >= 0; n = nodes_.at(static_cast<std::size_t>(n)).parent) {
+    nodes_[static_cast<std::size_t>(n)].strategies[strategy].escalated++;
+  }
+}
+
 int FailureTaxonomy::find(const std::string& parent_task, const std::string& failed_task,
                           const std::string& failure_class, const nlohmann::json& details) const {
   int n = lookup(0, "parent-task", parent_task);
@@ -134,6 +140,7 @@ void FailureTaxonomy::merge(const FailureTaxonomy& other) {
       n.strategies[name].tried += stats.tried;
       n.strategies[name].recovered += stats.recovered;
       n.strategies[name].repeated += stats.repeated;
+      n.strategies[name].escalated += stats.escalated;
     }
   }
 }
@@ -143,7 +150,10 @@ nlohmann::json FailureTaxonomy::to_json() const {
   for (const auto& n : nodes_) {
     nlohmann::json strategies = nlohmann::json::object();
     for (const auto& [name, s] : n.strategies) {
-      strategies[name] = {{"tried", s.tried}, {"recovered", s.recovered}, {"repeated", s.repeated}};
+      strategies[name] = {{"tried", s.tried},
+                          {"recovered", s.recovered},
+                          {"repeated", s.repeated},
+                          {"escalated", s.escalated}};
     }
     nodes.push_back({{"id", n.id},
                      {"parent", n.parent},
@@ -230,8 +240,10 @@ FailureTaxonomy FailureTaxonomy::from_json(const nlohmann::json& json) {
         }
         const auto repeated = stats.value("repeated", nlohmann::json(0));
         if (!repeated.is_number_integer()) fail(sp + ".repeated", "expected an integer");
+        const auto escalated = stats.value("escalated", nlohmann::json(0));
+        if (!escalated.is_number_integer()) fail(sp + ".escalated", "expected an integer");
         n.strategies[name] = {stats.at("tried").get<long>(), stats.at("recovered").get<long>(),
-                              repeated.get<long>()};
+                              repeated.get<long>(), escalated.get<long>()};
       }
     }
     if (i > 0) {

@@ -24,12 +24,15 @@ class TaxonomyError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// How often a strategy was tried at a node, how often the retried task then succeeded, and
-/// how often the retry failed again at the same node (the strategy repeated the failure).
+/// How often a strategy was tried at a node, how often the retried task then succeeded, how
+/// often the retry failed again at the same node (the strategy repeated the failure), and after
+/// how many of the tries the failure handling construct still let a failure out (escalated or
+/// unhandled): trying the strategy there changed nothing for the enclosing plan.
 struct StrategyStats {
   long tried = 0;
   long recovered = 0;
   long repeated = 0;
+  long escalated = 0;
 };
 
 /// One node. Levels from the root: "parent-task", "failed-task", "failure", "details".
@@ -68,6 +71,8 @@ class FailureTaxonomy {
   void record_recovery(int node, const std::string& strategy);
   /// Counts that the task retried after `strategy` at `node` failed at `node` again.
   void record_repeat(int node, const std::string& strategy);
+  /// Counts that the construct that tried `strategy` at `node` was left by a failure after all.
+  void record_escalation(int node, const std::string& strategy);
   /// Zeroes every node's counts, keeping nodes and mapped strategies: an episode that starts
   /// from a learned taxonomy records only what it saw itself.
   void clear_counts();
@@ -83,7 +88,7 @@ class FailureTaxonomy {
 
   /// {"format": "autoexp-failure-taxonomy", "version": 1, "nodes": [{"id", "parent",
   /// "level", "value", "strategy" (null or name), "occurrences", "strategies":
-  /// {name: {"tried", "recovered", "repeated"}}}]} with nodes in id order.
+  /// {name: {"tried", "recovered", "repeated", "escalated"}}}]} with nodes in id order.
   nlohmann::json to_json() const;
   /// Inverse of to_json; throws TaxonomyError naming the JSON path ("nodes[3].parent") and
   /// what was expected.

@@ -55,8 +55,11 @@ std::string details(const std::string& location) {
   return json{{"location", location}, {"object-type", "cup"}}.dump();
 }
 
-json tried(long t, long r, long repeated = 0) {
-  return {{"tried", t}, {"recovered", r}, {"repeated", repeated}};
+// Strategy counts; `escalated` < 0: a memory recorded before "escalated" was.
+json tried(long t, long r, long repeated = 0, long escalated = -1) {
+  json c = {{"tried", t}, {"recovered", r}, {"repeated", repeated}};
+  if (escalated >= 0) c["escalated"] = escalated;
+  return c;
 }
 
 }  // namespace
@@ -72,7 +75,7 @@ TEST_CASE("learned failure handling: taxonomies merge by node path and counts ad
   CHECK(t.at("nodes").size() == 6);
   CHECK(node_at(t, "failure", "ObjectNotFound").at("occurrences") == 9);
   const json sink = node_at(t, "details", details("sink_area"));
-  CHECK(sink.at("strategies").at("look-again") == tried(7, 0, 0));
+  CHECK(sink.at("strategies").at("look-again") == tried(7, 0, 0, 0));
   // Ids in order, parents earlier (the plans' loader insists).
   for (std::size_t i = 0; i < t.at("nodes").size(); ++i) {
     CHECK(t.at("nodes")[i].at("id") == i);
@@ -116,6 +119,32 @@ TEST_CASE("learned failure handling: futile retries escalate, the better of two 
     const json s = learn_failure_taxonomy(set, strict);
     CHECK(node_at(s, "details", details("sink_area")).at("strategy").is_null());
   }
+}
+
+TEST_CASE("learned failure handling: a retry after which the failure always left anyway escalates",
+          "[escalated]") {
+  ExperienceSet set;
+  // Another milk box was looked for in 10 episodes; the search failed elsewhere each time
+  // (not a repeat) and the failure left the construct every time: escalate at once.
+  add_memory(set, recorded("fridge", {{"other-instance", tried(10, 0, 2, 10)}}, 10));
+  // Moving on from the counter did not recover at once, but the search found the object
+  // later in 7 of 9 cases: nothing mapped.
+  add_memory(set, recorded("sink_counter_left", {{"next-location", tried(9, 0, 0, 2)}}, 9));
+  // Once in ten the construct survived: too much to give up.
+  add_memory(set, recorded("sink_area", {{"other-instance", tried(10, 0, 1, 9)}}, 10));
+  // Memories that did not record escalations: only the repetition rule decides.
+  add_memory(set, recorded("island_left", {{"other-instance", tried(10, 0, 2)}}, 10));
+  // Half of the tries recorded: not enough evidence of escalation.
+  add_memory(set, recorded("meal_table", {{"other-instance", tried(4, 0, 0, 4)}}, 4));
+  add_memory(set, recorded("meal_table", {{"other-instance", tried(4, 0, 0)}}, 4));
+  const json t = learn_failure_taxonomy(set);
+  CHECK(node_at(t, "details", details("fridge")).at("strategy") == "escalate");
+  CHECK(node_at(t, "details", details("fridge")).at("strategies").at("other-instance") ==
+        tried(10, 0, 2, 10));
+  CHECK(node_at(t, "details", details("sink_counter_left")).at("strategy").is_null());
+  CHECK(node_at(t, "details", details("sink_area")).at("strategy").is_null());
+  CHECK(node_at(t, "details", details("island_left")).at("strategy").is_null());
+  CHECK(node_at(t, "details", details("meal_table")).at("strategy").is_null());
 }
 
 TEST_CASE("learned failure handling: a malformed recorded taxonomy names its episode") {

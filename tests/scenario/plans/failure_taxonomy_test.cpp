@@ -63,8 +63,10 @@ TEST_CASE("taxonomy: JSON round trip, merge, and errors naming the field", "[tax
                              {{"location", "meal_table"}});
   t.set_strategy(leaf, "next-placement");
   t.record_try(leaf, "next-placement");
+  t.record_escalation(leaf, "next-placement");
   const FailureTaxonomy back = FailureTaxonomy::from_json(t.to_json());
   CHECK(back.to_json() == t.to_json());
+  CHECK(back.node(leaf).strategies.at("next-placement").escalated == 1);
   FailureTaxonomy merged;
   merged.observe("SettingATable", "FetchAndPlace", "ObjectUnavailable", {});
   merged.merge(t);
@@ -74,6 +76,7 @@ TEST_CASE("taxonomy: JSON round trip, merge, and errors naming the field", "[tax
   REQUIRE(m > 0);
   CHECK(merged.node(m).occurrences == 2);
   CHECK(merged.node(m).strategies.at("next-placement").tried == 2);
+  CHECK(merged.node(m).strategies.at("next-placement").escalated == 2);
   CHECK(merged.strategy_for(m) == "next-placement");
 
   nlohmann::json bad = t.to_json();
@@ -82,6 +85,10 @@ TEST_CASE("taxonomy: JSON round trip, merge, and errors naming the field", "[tax
   bad = t.to_json();
   bad["nodes"][1]["level"] = "failure";
   CHECK_THROWS_WITH(FailureTaxonomy::from_json(bad), Catch::Contains("nodes[1].level"));
+  bad = t.to_json();
+  bad["nodes"][4]["strategies"]["next-placement"]["escalated"] = "often";
+  CHECK_THROWS_WITH(FailureTaxonomy::from_json(bad),
+                    Catch::Contains("nodes[4].strategies.next-placement.escalated"));
   bad = t.to_json();
   bad["format"] = "other";
   CHECK_THROWS_WITH(FailureTaxonomy::from_json(bad), Catch::Contains("format"));

@@ -200,6 +200,7 @@ TEST_CASE("plans: a strategy mapped in the taxonomy picks the handler, or escala
   CHECK(stats.tried == 2);
   CHECK(stats.repeated == 1);
   CHECK(stats.recovered == 1);
+  CHECK(stats.escalated == 0);  // the construct ended in success
   // Map "second" onto the failure-class node: its details node inherits it.
   used.clear();
   runtime.taxonomy().set_strategy(
@@ -213,6 +214,46 @@ TEST_CASE("plans: a strategy mapped in the taxonomy picks the handler, or escala
   used.clear();
   CHECK_THROWS_AS(parent(), ManipulationFailed);
   CHECK(used.empty());
+}
+
+TEST_CASE("plans: the tries of a construct left by a failure count as escalated",
+          "[plans][escalated]") {
+  PlanRuntime runtime;
+  PlanRuntime::Activation active(runtime);
+  const Plan<void()> parent{"Parent", {}, [&] {
+                              int attempt = 0;
+                              RetryCounter once(1);
+                              with_failure_handling(
+                                  [&] { grasp_plan(attempt, "left"); },
+                                  on<ManipulationFailed>("again", [&](const auto&) {
+                                    return once.do_retry();  // one retry, then it escalates
+                                  }));
+                            }};
+  CHECK_THROWS_AS(parent(), ManipulationFailed);
+  const auto& stats = runtime.taxonomy()
+                          .node(runtime.taxonomy().find("Parent", "Grasping", "ManipulationFailed"))
+                          .strategies.at("again");
+  CHECK(stats.tried == 2);
+  CHECK(stats.recovered == 0);
+  CHECK(stats.escalated == 2);
+  // A failure no handler takes leaves the construct too.
+  const Plan<void()> unhandled{
+      "Unhandled", {}, [&] {
+        int attempt = 0;
+        with_failure_handling(
+            [&] {
+              if (attempt++ == 0) grasp_plan(0, "left");
+              throw ObjectLost("slipped");
+            },
+            on<ManipulationFailed>("again", [&](const auto&) { return Recovery::kRetry; }));
+      }};
+  CHECK_THROWS_AS(unhandled(), ObjectLost);
+  const auto& left =
+      runtime.taxonomy()
+          .node(runtime.taxonomy().find("Unhandled", "Grasping", "ManipulationFailed"))
+          .strategies.at("again");
+  CHECK(left.tried == 1);
+  CHECK(left.escalated == 1);
 }
 
 TEST_CASE("plans: with_context constrains lower plans that never received the constraint",
