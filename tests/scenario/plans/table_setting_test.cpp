@@ -150,21 +150,33 @@ const KitchenLayout& layout() {
   return l;
 }
 
+/// An episode with one object (`type`_0, Table 1.1b class `label`) at `at` in
+/// `location`, the only place searched, to be put in seat region `region` of the cup task's
+/// seat.
+EpisodeOptions one_object_episode(const std::filesystem::path& out, std::uint64_t seed,
+                                  const std::string& type, const std::string& label,
+                                  const std::string& location, const Vec3& at,
+                                  const std::string& region) {
+  EpisodeOptions options = small_episode(out, seed);
+  options.scene = SceneSpec{};
+  options.scene->objects.push_back(
+      {type + "_0", type, location, at, layout().region(location).yaw, true, "needed"});
+  Task task;
+  task.object = {type, label};
+  task.destination = cup_task().destination;
+  task.destination.regions = {region};
+  options.tasks = std::vector<Task>{task};
+  options.context = {{"search-locations", {location}}};
+  return options;
+}
+
 TEST_CASE("table setting: a closed drawer is opened for a knife, searched, and closed again",
           "[plans][episode][drawer]") {
   test::TempDir dir("drawer");
-  EpisodeOptions options = small_episode(dir.path(), 5);
-  const KitchenLayout::Frame& inside = layout().region("island_drawer_left");
-  options.scene = SceneSpec{};
-  options.scene->objects.push_back({"butter_knife_0", "butter_knife", "island_drawer_left",
-                                    inside.pos, inside.yaw, true, "needed"});
-  Task knife;
-  knife.object = {"butter_knife", "ButterKnife"};
-  knife.destination = cup_task().destination;
-  knife.destination.regions = {"left"};
-  options.tasks = std::vector<Task>{knife};
   // Only the drawer is searched (a context constraint), so the test stays small.
-  options.context = {{"search-locations", {"island_drawer_left"}}};
+  const EpisodeOptions options =
+      one_object_episode(dir.path(), 5, "butter_knife", "ButterKnife", "island_drawer_left",
+                         layout().region("island_drawer_left").pos, "left");
   const EpisodeResult result = run_episode(options);
   INFO(result.tasks.dump());
   const recorder::EpisodeData data = load(result.episode_db);
@@ -207,19 +219,10 @@ TEST_CASE("table setting: a prototypical-experience strategy leaves the searched
   test::TempDir dir("pe-strategy");
   // A spoon in the front half of the sink's top drawer (picked up from above).
   auto spoon_in_drawer = [&](const std::string& out) {
-    EpisodeOptions options = small_episode(dir.path() / out, 9);
     const KitchenLayout::Frame& inside = layout().region("drawer_sink_top");
     const Vec3 front{inside.pos[0], inside.pos[1] - 0.06, inside.pos[2]};
-    options.scene = SceneSpec{};
-    options.scene->objects.push_back(
-        {"spoon_0", "spoon", "drawer_sink_top", front, inside.yaw, true, "needed"});
-    Task spoon;
-    spoon.object = {"spoon", "Spoon"};
-    spoon.destination = cup_task().destination;
-    spoon.destination.regions = {"right"};
-    options.tasks = std::vector<Task>{spoon};
-    options.context = {{"search-locations", {"drawer_sink_top"}}};
-    return options;
+    return one_object_episode(dir.path() / out, 9, "spoon", "Spoon", "drawer_sink_top", front,
+                              "right");
   };
   // Without models the drawer is closed right after the fetch, by an optional step.
   const EpisodeResult closing = run_episode(spoon_in_drawer("heuristic"));
