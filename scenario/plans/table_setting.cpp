@@ -719,6 +719,13 @@ const Plan<void(const Designator&, const Designator&)> place_object{
       // from here either); at most placement_attempts spots are tried.
       bool reapproach = false;
       RetryCounter attempts(r.config().placement_attempts - 1);
+      auto next_spot = [&](const PlanFailure&) {
+        if (!spots.has_solutions() || attempts.do_retry() == Recovery::kEscalate) {
+          return Recovery::kEscalate;
+        }
+        spot = spots.next_solution();
+        return Recovery::kRetry;
+      };
       with_failure_handling(
           [&] {
             const Vec3 w = to_world(f, spot.x, spot.y);
@@ -770,13 +777,9 @@ const Plan<void(const Designator&, const Designator&)> place_object{
                                     reapproach = true;
                                     return Recovery::kRetry;
                                   }),
-          on<NavigationFailure>("next-placement", [&](const PlanFailure&) {
-            if (!spots.has_solutions() || attempts.do_retry() == Recovery::kEscalate) {
-              return Recovery::kEscalate;
-            }
-            spot = spots.next_solution();
-            return Recovery::kRetry;
-          }));
+          on<NavigationFailure>("next-placement", next_spot),
+          // No free floor within reach of this spot (the middle of the table, say): the next.
+          on<SolutionsExhausted>("next-placement", next_spot));
       r.placed().insert(name);
     }};
 

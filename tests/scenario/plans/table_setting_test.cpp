@@ -612,6 +612,41 @@ TEST_CASE("table setting: a cup that cannot go to its seat is set down on the ta
   CHECK(result.tasks.at(0).at("placed") == false);
 }
 
+TEST_CASE("table setting: a spot on the table out of reach from any floor gives way to the next",
+          "[plans][episode][placing]") {
+  // The milk box goes anywhere free on the meal table, outside the seat areas: spots in the
+  // middle of the table lie out of the arm's reach from any free floor. The placing moves on
+  // to the next spot instead of failing there.
+  test::TempDir dir("anywhere");
+  EpisodeOptions options = small_episode(dir.path(), 1);
+  options.scene = SceneSpec{};
+  options.scene->objects.push_back(
+      {"milk_box_0", "milk_box", "island_right", {-0.3, -0.59, 0.9205}, 1.5708, true, "needed"});
+  options.scene->chairs = {{1.65, -0.12, 0.0}, {2.35, -0.12, 0.0}};  // pulled out 1 m
+  Task milk;
+  milk.object = {"milk_box", "MilkBox"};
+  milk.destination = cup_task().destination;
+  milk.destination.regions = {};
+  milk.destination.anywhere = true;
+  options.tasks = std::vector<Task>{milk};
+  options.context = {{"search-locations", {"island_right"}}};
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  const recorder::EpisodeData data = load(result.episode_db);
+  const auto placing = contexts_of(data, "PlacingAnObject");
+  REQUIRE(placing.size() == 1);
+  int passed_over = 0;
+  for (const auto& f : data.failures) {
+    if (f.failure_class == "SolutionsExhausted" &&
+        f.message.find("no base pose to approach") != std::string::npos) {
+      ++passed_over;
+    }
+  }
+  CHECK(passed_over >= 1);
+  CHECK(*placing.front()->success);
+  CHECK(result.tasks.at(0).at("placed") == true);
+}
+
 TEST_CASE("table setting: a robot boxed in stops searching for drives that cannot exist",
           "[plans][episode][boxed-in]") {
   // Four laundry baskets around the start leave no way out. After a few exhausted path
