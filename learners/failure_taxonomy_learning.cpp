@@ -53,23 +53,27 @@ std::string learned_strategy(const MergedNode& node, const TaxonomyLearningOptio
   if (laplace_rate(best->second) >= options.futile_rate)
     return alternatives > 1 ? best->first : std::string();  // the proven one, if there is a choice
   // Everything judged is futile here: try an alternative not judged yet, else hand the
-  // failure to the parent at once — but only where the strategies kept repeating the same
-  // failure, or where the construct let a failure out after (nearly) every try anyway. A
-  // strategy that moves on (next location) or gives up (give up the task) is not credited
-  // when a later step succeeds, and escalating it would end the search or the whole table
-  // instead: there the construct mostly does not escalate.
+  // failure to the parent at once — but only where the construct let a failure out after
+  // (nearly) every try anyway (in memories that do not record that: where the strategies
+  // kept repeating the same failure). A strategy that moves on (next location) or gives up
+  // (give up the task) is not credited when a later step succeeds, and escalating it would
+  // end the search or the whole table instead: there the construct mostly does not escalate.
   if (least_tried) return least_tried->first;
-  bool all_repeat = true, all_escalated = true;
   for (const auto& [name, c] : node.strategies) {
     if (name == "escalate" || c.tried < options.min_tries) continue;
-    if (2 * c.repeated < c.tried) all_repeat = false;
-    const long kept = c.tried_with_escalation - c.escalated;  // tries the construct survived
-    const double kept_rate =
-        (static_cast<double>(kept) + 1.0) / (static_cast<double>(c.tried_with_escalation) + 2.0);
-    if (c.tried_with_escalation < options.min_tries || kept_rate >= options.hopeless_rate)
-      all_escalated = false;
+    const bool repeating = 2 * c.repeated >= c.tried;
+    if (c.tried_with_escalation >= options.min_tries) {
+      // Recorded escalations decide: a construct that survived its retries (gave the task
+      // up, say) must not be made to let the failure out, out of the top plan even.
+      const long kept = c.tried_with_escalation - c.escalated;
+      const double kept_rate =
+          (static_cast<double>(kept) + 1.0) / (static_cast<double>(c.tried_with_escalation) + 2.0);
+      if (kept_rate >= options.hopeless_rate && !(repeating && kept == 0)) return {};
+    } else if (!repeating) {
+      return {};  // older memories: only repeating the same failure shows futility
+    }
   }
-  return all_repeat || all_escalated ? "escalate" : std::string();
+  return "escalate";
 }
 
 // Reads an integer field of a recorded taxonomy node.

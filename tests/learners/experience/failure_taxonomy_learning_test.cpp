@@ -137,7 +137,11 @@ TEST_CASE("learned failure handling: a retry after which the failure always left
   // Half of the tries recorded: not enough evidence of escalation.
   add_memory(set, recorded("meal_table", {{"other-instance", tried(4, 0, 0, 4)}}, 4));
   add_memory(set, recorded("meal_table", {{"other-instance", tried(4, 0, 0)}}, 4));
+  // Closing the containers and trying once more repeated the failure half of the time, but
+  // the construct then gave the task up every time: escalating would end the whole table.
+  add_memory(set, recorded("island_right", {{"close-containers", tried(8, 0, 4, 0)}}, 8));
   const json t = learn_failure_taxonomy(set);
+  CHECK(node_at(t, "details", details("island_right")).at("strategy").is_null());
   CHECK(node_at(t, "details", details("fridge")).at("strategy") == "escalate");
   CHECK(node_at(t, "details", details("fridge")).at("strategies").at("other-instance") ==
         tried(10, 0, 2, 10));
