@@ -195,7 +195,8 @@ TEST_CASE("load_experience_models reads a model version and reports bad ones") {
 }
 
 TEST_CASE("the learned failure taxonomy loads into the plans and maps its strategies") {
-  // Two episodes in which looking again at the sink never found the cup (7 tries).
+  // Two episodes in which looking again at the sink never found the cup (7 tries, each
+  // ending with the failure leaving the construct).
   FailureTaxonomy recorded;
   const nlohmann::json details{{"location", "sink_area"}, {"object-type", "cup"}};
   const int leaf =
@@ -203,6 +204,7 @@ TEST_CASE("the learned failure taxonomy loads into the plans and maps its strate
   for (int i = 0; i < 7; ++i) {
     recorded.record_try(leaf, "look-again");
     recorded.record_repeat(leaf, "look-again");
+    recorded.record_escalation(leaf, "look-again");
   }
   learners::ExperienceSet set;
   for (int e = 1; e <= 2; ++e) {
