@@ -5,12 +5,14 @@
 // node path and maps a strategy onto a details node where experience decides:
 //  - several strategies were tried there: the one that recovered best of those tried often
 //    enough to judge;
-//  - every strategy judged there failed to recover: one not judged yet; else, where those
-//    retries mostly failed at the same node again, or where the construct that tried them
-//    was left by a failure after (nearly) every try anyway, "escalate", so the plan hands the
-//    failure to its parent at once instead of a futile retry (looking again at a place where
-//    the object never turned up on a second look, one more base pose where no base pose ever
-//    reached the object, searching the whole kitchen for a second milk box).
+//  - every strategy judged there failed to recover: one not judged yet; else, where the
+//    construct that tried them was left by a failure after (nearly) every try anyway (in
+//    memories that do not count that: where the retries mostly failed at the same node
+//    again), "escalate", so the plan hands the failure to its parent at once instead of a
+//    futile retry (looking again at a place where the object never turned up on a second
+//    look, one more base pose where no base pose ever reached the object, searching the
+//    whole kitchen for a second milk box). A construct that survived its retries (gave the
+//    task up, say) is never made to escalate.
 // Unseen nodes keep the plans' own handlers: the search space is not closed for them.
 #pragma once
 
