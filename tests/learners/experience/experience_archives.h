@@ -89,10 +89,12 @@ inline void write_fetch_archive(const std::filesystem::path& file, int episodes,
 /// pose ("next-base-pose"), at most 3 times. The grasps record their own distance as 0 (the
 /// costmaps read the fetch's) unless `grasp_records_distance`. With `places`, every fetched object
 /// is then put down (PlacingAnObject) at a spot drawn in [-0.2, 0.2]²: it stays there only
-/// where placement-x < 0.
+/// where placement-x < 0. With `crowded_far`, most grasps stand far instead (85 %: 0.74–0.80 m,
+/// where only 3 in 10 succeed) and the rest near (0.50–0.56 m, where all succeed): the
+/// successful grasps are densest where grasps mostly fail (as in the kitchen).
 inline void write_tablesetting_archive(const std::filesystem::path& file, int episodes,
                                        std::uint64_t seed, bool grasp_records_distance = false,
-                                       bool places = false) {
+                                       bool places = false, bool crowded_far = false) {
   const double kPi = 3.14159265358979323846;
   Rng rng(seed);
   double now = 0;
@@ -132,7 +134,10 @@ inline void write_tablesetting_archive(const std::filesystem::path& file, int ep
       auto handling = fetch.child("WithFailureHandling");
       bool grasped = false;
       for (int attempt = 0; attempt < 3 && !grasped; ++attempt) {
-        const double distance = rng.uniform(0.4, 0.9);
+        const bool far = crowded_far && rng.bernoulli(0.85);
+        const double distance = !crowded_far ? rng.uniform(0.4, 0.9)
+                                : far        ? rng.uniform(0.74, 0.80)
+                                             : rng.uniform(0.50, 0.56);
         double angle = preferred(at) + rng.uniform(-1.2, 1.2);
         if (angle > kPi) angle -= 2 * kPi;
         if (angle <= -kPi) angle += 2 * kPi;
@@ -150,7 +155,7 @@ inline void write_tablesetting_archive(const std::filesystem::path& file, int ep
         double diff = std::fabs(angle - preferred(at));
         if (diff > kPi) diff = 2 * kPi - diff;
         grasped = distance >= 0.5 && distance <= 0.8 && diff < 0.8 &&
-                  !(type == "plate" && grasp == "top");
+                  !(type == "plate" && grasp == "top") && (!far || rng.bernoulli(0.3));
         if (grasped) {
           pick.succeed();
         } else {

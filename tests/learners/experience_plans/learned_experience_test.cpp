@@ -142,6 +142,38 @@ TEST_CASE("learned base poses are the costmap's samples predicted to succeed mos
   }
 }
 
+TEST_CASE("learned base poses prefer where grasps succeed to where most of them succeeded",
+          "[costmap-ranking]") {
+  // Most grasps stood 0.74-0.80 m away, where 3 in 10 succeed; a few 0.50-0.56 m away, where
+  // all do. The costmap of the successful grasps is densest between the two (its samples
+  // there are classified with the far ones); the expectation model puts near samples first.
+  learners::test::ScratchDir dir;
+  learners::test::write_tablesetting_archive(dir / "archive.db", 120, 7, true, false, true);
+  learners::LearnOptions o;
+  o.archive = (dir / "archive.db").string();
+  o.out = (dir / "v1").string();
+  learners::learn_models(o);
+  LearnedExperienceConfig config;
+  config.oversampling = 12;
+  const auto models = LearnedExperience::load(dir / "v1", config);
+  const auto near = models->predicted_success(
+      "PickingUpAnObject",
+      {{"object-type", "cup"}, {"location", "cupboard"}, {"robot-object-distance", 0.53}});
+  const auto far = models->predicted_success(
+      "PickingUpAnObject",
+      {{"object-type", "cup"}, {"location", "cupboard"}, {"robot-object-distance", 0.77}});
+  REQUIRE(near.has_value());
+  REQUIRE(far.has_value());
+  REQUIRE(*near > *far + 0.3);
+  autoexp::Rng rng(11);
+  const auto poses = models->base_poses("cup", "grasp", {{"location", "cupboard"}}, rng, 4);
+  REQUIRE(poses.size() == 4);
+  for (const auto& p : poses) {
+    INFO("distance " << p.distance);
+    CHECK(p.distance < 0.6);
+  }
+}
+
 TEST_CASE("the expectation model ranks grasps by predicted success") {
   const auto models = LearnedExperience::load(learned().models);
   const std::vector<GraspCandidate> valid = {{"left", "top", kFromKnowledge},
