@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Inside failed fetches: found or not, failures by class and task type, per version.
 usage: failed_fetch.py ARCHIVE [versions]"""
-import sqlite3, sys, collections, re
-db = sqlite3.connect(sys.argv[1])
+import sys, collections, re
+from archive import open_archive, children, subtree
+db = open_archive(sys.argv[1])
 ver = {}
 for eid, in db.execute("select id from em_episodes where complete=1"):
     md = dict(db.execute("select key,value from em_metadata where episode_id=?", (eid,)))
@@ -13,15 +14,11 @@ for v in want:
     kinds = collections.Counter(); fails = collections.Counter(); where = collections.Counter()
     for eid in ids:
         ctx = {r[0]: r[1:] for r in db.execute("select id,parent_id,task_type,success from em_contexts where episode_id=?", (eid,))}
-        kids = collections.defaultdict(list)
-        for i, (p, *_r) in ctx.items(): kids[p].append(i)
+        kids = children(ctx)
         loc = dict(db.execute("select context_id, value from em_parameters where episode_id=? and name='location'", (eid,)))
         for i, (p, t, s) in ctx.items():
             if t != "FetchingAnObject" or s: continue
-            sub=[i]; st=[i]
-            while st:
-                j=st.pop()
-                for k in kids[j]: sub.append(k); st.append(k)
+            sub = subtree(kids, i)
             found = i in loc
             picks = sum(1 for j in sub if ctx[j][1] == "PickingUpAnObject")
             kind = "not found" if not found else ("found, no pick" if not picks else "found, picks failed")

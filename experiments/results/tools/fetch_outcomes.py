@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Why fetches fail: per FetchingAnObject context, its outcome, the object's location and the
 message of the failure that ended it. usage: fetch_outcomes.py ARCHIVE [model_version|all]"""
-import sqlite3, sys, collections, re
-db = sqlite3.connect(sys.argv[1])
+import sys, collections, re
+from archive import open_archive, children, subtree
+db = open_archive(sys.argv[1])
 want = sys.argv[2] if len(sys.argv) > 2 else "all"
 eps = {}
 for eid, in db.execute("select id from em_episodes"):
@@ -15,14 +16,7 @@ for eid, md in eps.items():
     if want != "all" and version(md) != want: continue
     ctx = {r[0]: r[1:] for r in db.execute(
         "select id,parent_id,task_type,success,failure_class from em_contexts where episode_id=?", (eid,))}
-    children = collections.defaultdict(list)
-    for i, (p, *_rest) in ctx.items(): children[p].append(i)
-    def subtree(i):
-        out = [i]; st = [i]
-        while st:
-            j = st.pop()
-            for c in children[j]: out.append(c); st.append(c)
-        return out
+    kids = children(ctx)
     params = collections.defaultdict(dict)
     for cid, name, value in db.execute(
             "select context_id,name,value from em_parameters where episode_id=?", (eid,)):
@@ -34,7 +28,7 @@ for eid, md in eps.items():
     for i, (p, tt, succ, fc) in ctx.items():
         if tt != "FetchingAnObject": continue
         n += 1
-        sub = subtree(i)
+        sub = subtree(kids, i)
         loc = params[i].get("location")
         if loc is None:
             for j in sub:

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Why placing fails: per PlacingAnObject context (failed), the failure messages in its subtree
 (last one first). usage: place_outcomes.py ARCHIVE [model_version|all]"""
-import sqlite3, sys, collections, re
-db = sqlite3.connect(sys.argv[1])
+import sys, collections, re
+from archive import open_archive, children, subtree
+db = open_archive(sys.argv[1])
 want = sys.argv[2] if len(sys.argv) > 2 else "all"
 ver = {}
 for eid, in db.execute("select id from em_episodes"):
@@ -12,16 +13,12 @@ final = collections.Counter(); allf = collections.Counter(); n = ok = 0
 for eid, v in ver.items():
     if want != "all" and v != want: continue
     ctx = {r[0]: r[1:] for r in db.execute("select id,parent_id,task_type,success from em_contexts where episode_id=?", (eid,))}
-    kids = collections.defaultdict(list)
-    for i, (p, *_r) in ctx.items(): kids[p].append(i)
+    kids = children(ctx)
     for i, (p, t, s) in ctx.items():
         if t != "PlacingAnObject": continue
         n += 1; ok += s
         if s: continue
-        sub = [i]; st = [i]
-        while st:
-            j = st.pop()
-            for c in kids[j]: sub.append(c); st.append(c)
+        sub = subtree(kids, i)
         fs = db.execute(f"select failure_class, message, time_sim from em_failures where context_id in ({','.join(map(str,sub))}) order by time_sim, id").fetchall()
         norm = lambda m: re.sub(r"[0-9.\-]+", "#", m)[:110]
         if fs: final[(fs[-1][0], norm(fs[-1][1]))] += 1

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Per model version (and control flag): episodes, task success shares, pick-up success,
 failures per episode by class. usage: stats.py ARCHIVE"""
-import sqlite3, sys, collections, json
-db = sqlite3.connect(sys.argv[1])
+import sys, collections, json
+from archive import open_archive
+db = open_archive(sys.argv[1])
 eps = collections.defaultdict(list)
 for eid, in db.execute("select id from em_episodes where complete=1"):
     md = dict(db.execute("select key,value from em_metadata where episode_id=?", (eid,)))
