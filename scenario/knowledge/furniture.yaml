@@ -110,7 +110,9 @@ containers:
 # fits; `container` is empty for open surfaces. Counter tops and fridge shelves hold things in
 # their front 0.30 m (as the island does): behind that band an object lies 0.75–0.95 m from
 # the nearest free floor, beyond the arm's reach from any base pose, so no experience could
-# teach the robot where to stand for it.
+# teach the robot where to stand for it. Drawers hold things in their front 0.28 m (a cutlery
+# insert): from the floor in front of the pulled-out drawer the arm reaches no deeper (top
+# grasps succeeded 0.5-0.8 of the time from 0.60-0.70 m, 0.02 from 0.80 m).
 locations:
   sink_area: {label: SinkArea, furniture: sink_counter, site: sink_area_surface, extent: [0.56, 0.15], clearance: 0.6}
   sink_counter_left: {label: CounterTop, furniture: sink_counter, site: sink_counter_left_surface, extent: [0.26, 0.15], clearance: 0.6}
@@ -120,16 +122,16 @@ locations:
   meal_table: {label: MealTable, furniture: meal_table, site: meal_table_surface, extent: [0.65, 0.35], clearance: 0.6}
   cupboard_bottom_shelf: {label: Cupboard, furniture: sink_counter, site: cupboard_bottom_shelf, extent: [0.26, 0.235], container: cupboard, clearance: 0.31}
   cupboard_top_shelf: {label: Cupboard, furniture: sink_counter, site: cupboard_top_shelf, extent: [0.26, 0.23], container: cupboard, clearance: 0.33}
-  drawer_sink_top: {label: Drawer, furniture: sink_counter, site: drawer_sink_top_interior, extent: [0.245, 0.18], container: drawer_sink_top, clearance: 0.1}
-  drawer_sink_middle: {label: Drawer, furniture: sink_counter, site: drawer_sink_middle_interior, extent: [0.245, 0.21], container: drawer_sink_middle, clearance: 0.18}
-  drawer_sink_bottom: {label: Drawer, furniture: sink_counter, site: drawer_sink_bottom_interior, extent: [0.245, 0.24], container: drawer_sink_bottom, clearance: 0.3}
+  drawer_sink_top: {label: Drawer, furniture: sink_counter, site: drawer_sink_top_interior, extent: [0.245, 0.11], container: drawer_sink_top, clearance: 0.1}
+  drawer_sink_middle: {label: Drawer, furniture: sink_counter, site: drawer_sink_middle_interior, extent: [0.245, 0.11], container: drawer_sink_middle, clearance: 0.18}
+  drawer_sink_bottom: {label: Drawer, furniture: sink_counter, site: drawer_sink_bottom_interior, extent: [0.245, 0.11], container: drawer_sink_bottom, clearance: 0.3}
   # (The dishwasher's rack is no location: behind the drop-down door it lies out of the arm's
   # reach from any base pose, and the open door blocks the way along the counter.)
   fridge_bottom_shelf: {label: Fridge, furniture: fridge, site: fridge_bottom_shelf, extent: [0.15, 0.25], container: fridge, clearance: 0.34}
   fridge_middle_shelf: {label: Fridge, furniture: fridge, site: fridge_middle_shelf, extent: [0.15, 0.25], container: fridge, clearance: 0.32}
   fridge_top_shelf: {label: Fridge, furniture: fridge, site: fridge_top_shelf, extent: [0.15, 0.25], container: fridge, clearance: 0.52}
-  island_drawer_left: {label: Drawer, furniture: island, site: island_drawer_left_interior, extent: [0.345, 0.245], container: island_drawer_left, clearance: 0.15}
-  island_drawer_right: {label: Drawer, furniture: island, site: island_drawer_right_interior, extent: [0.345, 0.245], container: island_drawer_right, clearance: 0.15}
+  island_drawer_left: {label: Drawer, furniture: island, site: island_drawer_left_interior, extent: [0.345, 0.11], container: island_drawer_left, clearance: 0.15}
+  island_drawer_right: {label: Drawer, furniture: island, site: island_drawer_right_interior, extent: [0.345, 0.11], container: island_drawer_right, clearance: 0.15}
 
 # Counters a meal table can be set on (thesis 1.2: all three can be), with their seats (sites
 # whose frames are described in seat_places.yaml).

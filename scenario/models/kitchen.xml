@@ -106,7 +106,7 @@
         <geom name="drawer_sink_top_handle_post_w" type="box" pos="-0.07 -0.0325 0.084" size="0.006 0.0125 0.006" class="articulated_decor" rgba="0.25 0.25 0.27 1"/>
         <geom name="drawer_sink_top_handle_post_e" type="box" pos="0.07 -0.0325 0.084" size="0.006 0.0125 0.006" class="articulated_decor" rgba="0.25 0.25 0.27 1"/>
         <site name="drawer_sink_top_handle_site" class="marker" pos="0 -0.045 0.084"/>
-        <site name="drawer_sink_top_interior" class="region" pos="0 0.21 0.017" size="0.245 0.18 0.002"/>
+        <site name="drawer_sink_top_interior" class="region" pos="0 0.14 0.017" size="0.245 0.11 0.002"/>
       </body>
       <body name="drawer_sink_middle" pos="-1.5 1.9 0.46" childclass="articulated">
         <joint name="drawer_sink_middle_joint" type="slide" axis="0 -1 0" range="0 0.400" damping="20" frictionloss="2" armature="1"/>
@@ -119,7 +119,7 @@
         <geom name="drawer_sink_middle_handle_post_w" type="box" pos="-0.07 -0.0325 0.14" size="0.006 0.0125 0.006" class="articulated_decor" rgba="0.25 0.25 0.27 1"/>
         <geom name="drawer_sink_middle_handle_post_e" type="box" pos="0.07 -0.0325 0.14" size="0.006 0.0125 0.006" class="articulated_decor" rgba="0.25 0.25 0.27 1"/>
         <site name="drawer_sink_middle_handle_site" class="marker" pos="0 -0.045 0.14"/>
-        <site name="drawer_sink_middle_interior" class="region" pos="0 0.24 0.017" size="0.245 0.21 0.002"/>
+        <site name="drawer_sink_middle_interior" class="region" pos="0 0.14 0.017" size="0.245 0.11 0.002"/>
       </body>
       <body name="drawer_sink_bottom" pos="-1.5 1.9 0.12" childclass="articulated">
         <joint name="drawer_sink_bottom_joint" type="slide" axis="0 -1 0" range="0 0.460" damping="20" frictionloss="2" armature="1"/>
@@ -132,7 +132,7 @@
         <geom name="drawer_sink_bottom_handle_post_w" type="box" pos="-0.07 -0.0325 0.25" size="0.006 0.0125 0.006" class="articulated_decor" rgba="0.25 0.25 0.27 1"/>
         <geom name="drawer_sink_bottom_handle_post_e" type="box" pos="0.07 -0.0325 0.25" size="0.006 0.0125 0.006" class="articulated_decor" rgba="0.25 0.25 0.27 1"/>
         <site name="drawer_sink_bottom_handle_site" class="marker" pos="0 -0.045 0.25"/>
-        <site name="drawer_sink_bottom_interior" class="region" pos="0 0.27 0.017" size="0.245 0.24 0.002"/>
+        <site name="drawer_sink_bottom_interior" class="region" pos="0 0.14 0.017" size="0.245 0.11 0.002"/>
       </body>
     </body>
     <body name="sink" childclass="furniture">
@@ -229,7 +229,7 @@
         <geom name="island_drawer_left_handle_post_w" type="box" pos="-0.07 0.0325 0.112" size="0.006 0.0125 0.006" class="articulated_decor" rgba="0.25 0.25 0.27 1"/>
         <geom name="island_drawer_left_handle_post_e" type="box" pos="0.07 0.0325 0.112" size="0.006 0.0125 0.006" class="articulated_decor" rgba="0.25 0.25 0.27 1"/>
         <site name="island_drawer_left_handle_site" class="marker" pos="0 0.045 0.112"/>
-        <site name="island_drawer_left_interior" class="region" pos="0 -0.275 0.017" size="0.345 0.245 0.002"/>
+        <site name="island_drawer_left_interior" class="region" pos="0 -0.14 0.017" size="0.345 0.11 0.002"/>
       </body>
     </body>
     <body name="island_1" childclass="furniture">
@@ -251,7 +251,7 @@
         <geom name="island_drawer_right_handle_post_w" type="box" pos="-0.07 0.0325 0.112" size="0.006 0.0125 0.006" class="articulated_decor" rgba="0.25 0.25 0.27 1"/>
         <geom name="island_drawer_right_handle_post_e" type="box" pos="0.07 0.0325 0.112" size="0.006 0.0125 0.006" class="articulated_decor" rgba="0.25 0.25 0.27 1"/>
         <site name="island_drawer_right_handle_site" class="marker" pos="0 0.045 0.112"/>
-        <site name="island_drawer_right_interior" class="region" pos="0 -0.275 0.017" size="0.345 0.245 0.002"/>
+        <site name="island_drawer_right_interior" class="region" pos="0 -0.14 0.017" size="0.345 0.11 0.002"/>
       </body>
     </body>
     <!-- meal table: x 1.3..2.7, y -2.1..-1.3, top 0.74 m; two seats on its north side (persons face south) -->

@@ -46,6 +46,9 @@ def close_body():
     w("    </body>")
 
 # ---------------------------------------------------------------- drawers
+REACH_BAND = 0.28  # m behind a drawer's front where objects may lie
+
+
 def drawer(name, x0, x1, yfront, zlo, zhi, depth, travel, s, ind):
     """A drawer whose front spans x0..x1, closed front face at yfront, opening toward s*y."""
     xc = (x0 + x1) / 2
@@ -69,7 +72,11 @@ def drawer(name, x0, x1, yfront, zlo, zhi, depth, travel, s, ind):
     for sx in (-0.07, 0.07):
         L.append(f'{ind}  ' + box(f"{name}_handle_post_{'w' if sx < 0 else 'e'}", (sx - 0.006, min(s * 0.02, hy), hz - 0.006), (sx + 0.006, max(s * 0.02, hy), hz + 0.006), cls="articulated_decor", rgba=HANDLE))
     L.append(f'{ind}  <site name="{name}_handle_site" class="marker" pos="{fmt(0, hy, hz)}"/>')
-    L.append(f'{ind}  ' + region(f"{name}_interior", (-bx + 0.03, min(ya, yb) + 0.03), (bx - 0.03, max(ya, yb) - 0.03), 0.017))
+    # Things lie in the front REACH_BAND of the drawer (a cutlery insert): from the free floor in
+    # front of the pulled-out drawer the arm reaches no deeper.
+    band = min(depth, REACH_BAND)
+    ia, ib = sorted((-s * 0.03, -s * (band - 0.03)))
+    L.append(f'{ind}  ' + region(f"{name}_interior", (-bx + 0.03, ia), (bx - 0.03, ib), 0.017))
     L.append(f"{ind}</body>")
     return L
 

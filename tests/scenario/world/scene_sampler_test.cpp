@@ -175,3 +175,25 @@ TEST_CASE("world: bad scene variance names the field", "[world][scene]") {
   CHECK_THROWS_WITH(SceneVariance::from_json({{"floor-obstacles", 1.5}}),
                     Catch::Contains("variance.floor-obstacles"));
 }
+
+TEST_CASE("world: objects in drawers lie within the arm's reach of the drawer's front",
+          "[world][scene]") {
+  // The robot stands in front of a pulled-out drawer; top grasps reach about 0.7 m from the
+  // base (0.5-0.8 of them succeed from 0.60-0.70 m, 0.02 from 0.80 m), so objects lie in the
+  // front 0.28 m of a drawer (its handle ~0.05 m in front of that).
+  int in_drawers = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    for (const auto& o : scene(kMary, nlohmann::json::object(), seed).objects) {
+      if (o.location.empty() || o.location == "floor") continue;
+      const Container* c = kb().container_of(o.location);
+      if (c == nullptr || c->kind != Container::Kind::kPrismatic) continue;
+      ++in_drawers;
+      // Depth behind the handle along the drawer's opening axis (horizontal).
+      const double depth = std::abs((o.position[0] - c->handle_position[0]) * c->axis[0] +
+                                    (o.position[1] - c->handle_position[1]) * c->axis[1]);
+      INFO(o.name << " in " << o.location << ": " << depth << " m behind the handle");
+      CHECK(depth <= 0.045 + 0.28);
+    }
+  }
+  CHECK(in_drawers > 20);
+}
