@@ -1,7 +1,7 @@
 <!-- PR2-like two-armed mobile manipulator (thesis Appendix A.1) for the autoexp kitchen.
      Omnidirectional base (world-frame slides x/y + yaw hinge, velocity actuators), prismatic
      torso lift, pan/tilt head with the head camera, two 7-DOF arms with PR2 link offsets and
-     joint limits, parallel-jaw grippers opening 0-8 cm, and one weld equality per arm for
+     joint limits, parallel-jaw grippers opening 0-9 cm (as the PR2's), and one weld equality per arm for
      grasp fixation. Names are listed in scenario/models/README.md and stay stable.
      Collision bits: contype 2 = robot body, 8 = left arm, 16 = right arm (see README).
      All robot geoms are in geom group 1, so mj_ray can exclude the robot. -->
@@ -83,11 +83,11 @@
                       <geom name="l_gripper_palm_geom" type="box" pos="0.07 0 0" size="0.05 0.05 0.025" mass="0.6"/>
                       <site name="l_gripper_tool_frame" pos="0.17 0 0" size="0.008" rgba="1 0.5 0 1" group="3"/>
                       <body name="l_gripper_l_finger_link">
-                        <joint name="l_gripper_l_finger_joint" type="slide" axis="0 1 0" range="0 0.04" damping="10" armature="0.1"/>
+                        <joint name="l_gripper_l_finger_joint" type="slide" axis="0 1 0" range="0 0.045" damping="10" armature="0.1"/>
                         <geom name="l_gripper_l_finger_geom" class="l_finger" pos="0.15 0.004 0"/>
                       </body>
                       <body name="l_gripper_r_finger_link">
-                        <joint name="l_gripper_r_finger_joint" type="slide" axis="0 -1 0" range="0 0.04" damping="10" armature="0.1"/>
+                        <joint name="l_gripper_r_finger_joint" type="slide" axis="0 -1 0" range="0 0.045" damping="10" armature="0.1"/>
                         <geom name="l_gripper_r_finger_geom" class="l_finger" pos="0.15 -0.004 0"/>
                       </body>
                     </body>
@@ -124,11 +124,11 @@
                       <geom name="r_gripper_palm_geom" type="box" pos="0.07 0 0" size="0.05 0.05 0.025" mass="0.6"/>
                       <site name="r_gripper_tool_frame" pos="0.17 0 0" size="0.008" rgba="1 0.5 0 1" group="3"/>
                       <body name="r_gripper_l_finger_link">
-                        <joint name="r_gripper_l_finger_joint" type="slide" axis="0 1 0" range="0 0.04" damping="10" armature="0.1"/>
+                        <joint name="r_gripper_l_finger_joint" type="slide" axis="0 1 0" range="0 0.045" damping="10" armature="0.1"/>
                         <geom name="r_gripper_l_finger_geom" class="r_finger" pos="0.15 0.004 0"/>
                       </body>
                       <body name="r_gripper_r_finger_link">
-                        <joint name="r_gripper_r_finger_joint" type="slide" axis="0 -1 0" range="0 0.04" damping="10" armature="0.1"/>
+                        <joint name="r_gripper_r_finger_joint" type="slide" axis="0 -1 0" range="0 0.045" damping="10" armature="0.1"/>
                         <geom name="r_gripper_r_finger_geom" class="r_finger" pos="0.15 -0.004 0"/>
                       </body>
                     </body>
@@ -168,7 +168,7 @@
     <position ctrllimited="true" forcelimited="true" name="l_forearm_roll_joint" joint="l_forearm_roll_joint" kp="300" ctrlrange="-3.1416 3.1416" forcerange="-30 30"/>
     <position ctrllimited="true" forcelimited="true" name="l_wrist_flex_joint" joint="l_wrist_flex_joint" kp="300" ctrlrange="-2.18 0" forcerange="-20 20"/>
     <position ctrllimited="true" forcelimited="true" name="l_wrist_roll_joint" joint="l_wrist_roll_joint" kp="100" ctrlrange="-3.1416 3.1416" forcerange="-20 20"/>
-    <position ctrllimited="true" forcelimited="true" name="l_gripper" joint="l_gripper_l_finger_joint" kp="1000" ctrlrange="0 0.04" forcerange="-40 40"/>
+    <position ctrllimited="true" forcelimited="true" name="l_gripper" joint="l_gripper_l_finger_joint" kp="1000" ctrlrange="0 0.045" forcerange="-40 40"/>
     <position ctrllimited="true" forcelimited="true" name="r_shoulder_pan_joint" joint="r_shoulder_pan_joint" kp="1500" ctrlrange="-2.1354 0.5646" forcerange="-60 60"/>
     <position ctrllimited="true" forcelimited="true" name="r_shoulder_lift_joint" joint="r_shoulder_lift_joint" kp="1500" ctrlrange="-0.5236 1.3963" forcerange="-60 60"/>
     <position ctrllimited="true" forcelimited="true" name="r_upper_arm_roll_joint" joint="r_upper_arm_roll_joint" kp="800" ctrlrange="-3.9 0.8" forcerange="-60 60"/>
@@ -176,7 +176,7 @@
     <position ctrllimited="true" forcelimited="true" name="r_forearm_roll_joint" joint="r_forearm_roll_joint" kp="300" ctrlrange="-3.1416 3.1416" forcerange="-30 30"/>
     <position ctrllimited="true" forcelimited="true" name="r_wrist_flex_joint" joint="r_wrist_flex_joint" kp="300" ctrlrange="-2.18 0" forcerange="-20 20"/>
     <position ctrllimited="true" forcelimited="true" name="r_wrist_roll_joint" joint="r_wrist_roll_joint" kp="100" ctrlrange="-3.1416 3.1416" forcerange="-20 20"/>
-    <position ctrllimited="true" forcelimited="true" name="r_gripper" joint="r_gripper_l_finger_joint" kp="1000" ctrlrange="0 0.04" forcerange="-40 40"/>
+    <position ctrllimited="true" forcelimited="true" name="r_gripper" joint="r_gripper_l_finger_joint" kp="1000" ctrlrange="0 0.045" forcerange="-40 40"/>
   </actuator>
 
   <custom>

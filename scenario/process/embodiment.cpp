@@ -252,7 +252,42 @@ Pose Embodiment::carry_pose(int arm) {
   return object_pose * tcp_to_object.inverse();
 }
 
-Outcome Embodiment::carry(int arm) { return reach(arm, carry_pose(arm), "carry"); }
+Outcome Embodiment::carry(int arm) {
+  Outcome o = reach(arm, carry_pose(arm), "carry");
+  // Deep in a shelf or the fridge the carry pose in front of the robot lies inside the
+  // furniture (or the way there does): the base backs out with the object in the hand, and the
+  // arm tries once more from there.
+  const bool blocked = o.failure == Failure::kManipulationPoseUnreachable ||
+                       o.motion == planner::MotionStatus::kPlanningFailed;
+  if (blocked && back_out(arm)) o = reach(arm, carry_pose(arm), "carry");
+  return o;
+}
+
+bool Embodiment::back_out(int arm) {
+  sync();
+  const planner::BasePose start = robot().base_pose(data());
+  const Eigen::VectorXd q = robot().arm_positions(data(), arm);
+  planner::PlanningScene::StateScope keep(scene_);
+  auto focus = scene_.focus_arm(arm);
+  auto arm_free_at = [&](const planner::BasePose& base) {
+    scene_.set_base(base);
+    scene_.set_arm(arm, q);
+    return !scene_.in_collision();
+  };
+  const double c = std::cos(start.yaw), s = std::sin(start.yaw);
+  for (const double step : {0.25, 0.15, 0.35}) {
+    for (const auto& [fx, fy] :
+         std::vector<std::pair<double, double>>{{-1, 0}, {-0.7, 0.7}, {-0.7, -0.7}}) {
+      const planner::BasePose to{start.x + step * (c * fx - s * fy),
+                                 start.y + step * (s * fx + c * fy), start.yaw};
+      const planner::BasePose half{(start.x + to.x) / 2, (start.y + to.y) / 2, start.yaw};
+      if (base_planner_->blocked(to, 0.0) || !arm_free_at(half) || !arm_free_at(to)) continue;
+      drive_straight(start, to);
+      return true;
+    }
+  }
+  return false;
+}
 
 void Embodiment::drive_straight(const planner::BasePose& from, const planner::BasePose& to) {
   const planner::BaseConfig& b = robot().config().base;

@@ -172,6 +172,9 @@ class Embodiment {
   /// drives the base a short step to where both the arm as it is and parked are free. True if
   /// the base moved.
   bool step_away_to_park(int arm);
+  /// Drives the base a short step back (straight or diagonally) to where arm `arm` as it is
+  /// (holding what it holds) touches nothing, on the way and there. True if the base moved.
+  bool back_out(int arm);
   /// A fresh seed for the next motion query (deterministic sequence per embodiment).
   std::uint64_t next_seed();
   /// Starts / ends (and logs) the outcome of a primitive built outside this class.

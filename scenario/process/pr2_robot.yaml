@@ -35,7 +35,7 @@ arms:
       joints: [l_gripper_l_finger_joint, l_gripper_r_finger_joint]
       actuators: [l_gripper]
       bodies: [l_gripper_l_finger_link, l_gripper_r_finger_link]
-      open: 0.04
+      open: 0.045
       closed: 0.0
     park: [0.0, 1.25, 0.0, -2.25, 0.0, -1.4, 0.0]
     max_velocity: 0.8
@@ -53,7 +53,7 @@ arms:
       joints: [r_gripper_l_finger_joint, r_gripper_r_finger_joint]
       actuators: [r_gripper]
       bodies: [r_gripper_l_finger_link, r_gripper_r_finger_link]
-      open: 0.04
+      open: 0.045
       closed: 0.0
     park: [0.0, 1.25, 0.0, -2.25, 0.0, -1.4, 0.0]
     max_velocity: 0.8

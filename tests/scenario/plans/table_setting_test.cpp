@@ -500,8 +500,15 @@ TEST_CASE("table setting: a full episode (Mary, Wednesday breakfast) runs to its
   const recorder::EpisodeData data = load(result.episode_db);
   CHECK(data.complete);
   CHECK(data.outcome == result.outcome);
-  CHECK(test::count_contexts(data, "FetchAndPlace") >= result.tasks_total);
-  CHECK(test::count_contexts(data, "ClosingContainers") == 1);
+  // Every task is tried, except by a robot boxed in by doors it could not close again: it
+  // gives the rest up untried (location-not-reached). Containers are closed at the end (and
+  // before each retry of a boxed-in robot).
+  int untried = 0;
+  for (const auto& f : data.failures) {
+    if (f.message.rfind("boxed in: the task is given up untried", 0) == 0) ++untried;
+  }
+  CHECK(test::count_contexts(data, "FetchAndPlace") + untried >= result.tasks_total);
+  CHECK(test::count_contexts(data, "ClosingContainers") >= 1);
   // Every context ended; the root is set-table; the kitchen is in the metadata.
   for (const auto& c : data.contexts) CHECK(c.end_sim.has_value());
   CHECK(test::find_context(data, "SettingATable")->parent_id == 0);

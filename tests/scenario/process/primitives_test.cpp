@@ -349,3 +349,70 @@ TEST_CASE("process: a robot whose park pose would go through an open drawer step
   INFO(to_json(there).dump());
   CHECK(there.ok());
 }
+
+TEST_CASE("process: a milk box believed 8 mm beside where it stands is still grasped, not pushed",
+          "[grasp][enclose]") {
+  // Perception reports positions with a few millimetres of noise (perception.yaml: 5 mm std.
+  // dev.). The fingers must straddle a 7 cm box with that much error: a finger landing on the
+  // box's side pushes a tall box over instead of enclosing it.
+  testing::Kitchen k;
+  Embodiment& body = *k.body;
+  const KnowledgeBase kb = KnowledgeBase::load(KnowledgeBase::default_dir());
+  const Grasp* side = nullptr;
+  for (const Grasp& g : kb.grasps("milk_box"))
+    if (g.name == "side") side = &g;
+  REQUIRE(side != nullptr);
+  const Pose box = autoexp::planner::make_pose_rpy({0.75, 2.05, 0.861}, 0, 0, M_PI / 2);
+  k.place("milk_box_0", box);
+  const BasePose stand{0.75, 1.38, M_PI / 2};
+  REQUIRE(body.navigate(stand).ok());
+  REQUIRE(body.move_torso(0.3).ok());
+  // Believed 8 mm to the east of the truth: across the approach (north), along the closing.
+  body.scene().register_object("milk_box_0");
+  body.scene().add_object("milk_box_0",
+                          autoexp::planner::make_pose_rpy({0.758, 2.05, 0.861}, 0, 0, M_PI / 2));
+  const Pose grasp = choose_grasp_frame(*side, box, Eigen::Vector3d(stand.x, stand.y, 0.0), 0.5);
+  const Outcome picked = body.pick(body.arm("left"), "milk_box_0", grasp);
+  INFO(to_json(picked).dump());
+  CHECK(picked.ok());
+  const Pose now = body.true_pose("milk_box_0");
+  CHECK(now.translation().z() > 0.861 + 0.03);             // lifted
+  CHECK(Eigen::Vector3d(now.linear().col(2)).z() > 0.95);  // upright in the hand
+}
+
+TEST_CASE("process: a box taken from the fridge's top shelf is backed out to be carried",
+          "[grasp][carry]") {
+  // Standing close enough to reach the back of the shelf, the carry pose in front of the robot
+  // lies inside the fridge: the base backs out with the box in the hand, then the arm carries.
+  testing::Kitchen k;
+  Embodiment& body = *k.body;
+  const int door = mj_name2id(k.model.get(), mjOBJ_JOINT, "fridge_door_joint");
+  k.data->qpos[k.model->jnt_qposadr[door]] = 1.3;
+  const KnowledgeBase kb = KnowledgeBase::load(KnowledgeBase::default_dir());
+  const Grasp* side = nullptr;
+  for (const Grasp& g : kb.grasps("milk_box"))
+    if (g.name == "side") side = &g;
+  REQUIRE(side != nullptr);
+  const Pose box = autoexp::planner::make_pose_rpy({-2.571, 0.747, 1.14}, 0, 0, 0.0);
+  k.place("milk_box_0", box);
+  const BasePose stand{-1.852, 0.991, 3.468};
+  REQUIRE(body.navigate(stand).ok());
+  REQUIRE(body.move_torso(0.25).ok());
+  body.scene().register_object("milk_box_0");
+  body.scene().add_object("milk_box_0", box);
+  const Pose grasp = choose_grasp_frame(*side, box, Eigen::Vector3d(stand.x, stand.y, 0.0), 0.5);
+  const int right = body.arm("right");
+  Outcome o = body.pregrasp(right, "milk_box_0", grasp, side->width);
+  if (o.ok()) o = body.grasp(right, "milk_box_0", grasp);
+  if (o.ok()) o = body.enclose(right, "milk_box_0");
+  if (o.ok()) o = body.lift(right);
+  INFO(to_json(o).dump());
+  REQUIRE(o.ok());
+  const BasePose before = body.robot().base_pose(k.data.get());
+  const Outcome carried = body.carry(right);
+  INFO(to_json(carried).dump());
+  CHECK(carried.ok());
+  const BasePose after = body.robot().base_pose(k.data.get());
+  CHECK(std::hypot(after.x - before.x, after.y - before.y) > 0.1);  // it backed out
+  CHECK(body.held_object(right) == "milk_box_0");
+}
