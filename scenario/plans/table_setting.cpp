@@ -450,6 +450,40 @@ const Plan<Designator(const Designator&, const Designator&)> pick_up_object{
       return held;
     }};
 
+/// Goes to `container`'s handle and closes it with a free arm (left open if that fails).
+void close_at_its_handle(const std::string& container) {
+  Robot& r = robot();
+  with_failure_handling(
+      [&] {
+        const Container& c = r.knowledge().container(container);
+        const std::string arm = opening_arm(c);
+        if (arm.empty()) throw ArticulationFailed("no free arm", {{"location", container}});
+        // A drawer's handle has moved out with it; a door is closed from where it was opened.
+        const Vec3 handle = c.kind == Container::Kind::kPrismatic
+                                ? r.world().site_pose(c.handle_site).position
+                                : c.handle_position;
+        approach(
+            r.decisions().base_poses(
+                Designator::location({{"name", container},
+                                      {"knowledge-base-pose", handle_stand_pose(c, handle, arm)}}),
+                handle[0], handle[1], "grasp", r.situation()),
+            container);
+        close_container(container, arm);
+      },
+      on<PlanFailure>("leave-open", [](const PlanFailure&) { return Recovery::kGiveUp; }));
+}
+
+/// Containers standing open (the robot's or not) other than `keep`'s: doors and drawers that
+/// may cover the floor in front of a place.
+std::vector<std::string> other_open_containers(const std::string& keep) {
+  Robot& r = robot();
+  std::vector<std::string> out;
+  for (const auto& name : r.knowledge().containers()) {
+    if (name != keep && r.world().opening_degree(name) > 0.02) out.push_back(name);
+  }
+  return out;
+}
+
 const Plan<void()> close_searched_containers{
     kClosingSearchedContainers, {}, [] {
       Robot& r = robot();
@@ -491,6 +525,15 @@ const Plan<Designator(const Designator&)> fetch_object{
           c.source = "current";
           bases = Lazy<BasePoseCandidate>::from({c}).then(bases);
         }
+      }
+      if (!bases.has_solutions()) {
+        // A door or drawer left open (a close that failed, or left so on purpose) may cover
+        // the floor in front of the object: close the others and look again.
+        const Container* holder = r.knowledge().container_of(found.text("location"));
+        const std::vector<std::string> open = other_open_containers(holder ? holder->name : "");
+        for (const auto& container : open) close_at_its_handle(container);
+        if (!open.empty())
+          bases = r.decisions().base_poses(found, at[0], at[1], "grasp", r.situation());
       }
       if (!bases.has_solutions()) {
         throw SolutionsExhausted("no base pose for " + name, {{"object-type", type}});
@@ -785,32 +828,12 @@ const Plan<void(const Designator&, const Designator&)> place_object{
 
 // --- fetch and place, set table --------------------------------------------------------
 
-const Plan<void()> close_open_containers{
-    "ClosingContainers", {}, [] {
-      Robot& r = robot();
-      const std::vector<std::string> open = r.open_containers();
-      for (const auto& container : open) {
-        with_failure_handling(
-            [&] {
-              const Container& c = r.knowledge().container(container);
-              const std::string arm = opening_arm(c);
-              if (arm.empty()) throw ArticulationFailed("no free arm", {{"location", container}});
-              // A drawer's handle has moved out with it; a door is closed from where it was
-              // opened.
-              const Vec3 handle = c.kind == Container::Kind::kPrismatic
-                                      ? r.world().site_pose(c.handle_site).position
-                                      : c.handle_position;
-              approach(r.decisions().base_poses(
-                           Designator::location(
-                               {{"name", container},
-                                {"knowledge-base-pose", handle_stand_pose(c, handle, arm)}}),
-                           handle[0], handle[1], "grasp", r.situation()),
-                       container);
-              close_container(container, arm);
-            },
-            on<PlanFailure>("leave-open", [](const PlanFailure&) { return Recovery::kGiveUp; }));
-      }
-    }};
+const Plan<void()> close_open_containers{"ClosingContainers", {}, [] {
+                                           const std::vector<std::string> open =
+                                               robot().open_containers();
+                                           for (const auto& container : open)
+                                             close_at_its_handle(container);
+                                         }};
 
 const Plan<Designator(const Designator&, const Designator&)> fetch_and_place{
     "FetchAndPlace",

@@ -654,6 +654,36 @@ TEST_CASE("table setting: a spot on the table out of reach from any floor gives 
   CHECK(result.tasks.at(0).at("placed") == true);
 }
 
+TEST_CASE("table setting: a drawer standing open below the counter is closed to reach the cup",
+          "[plans][episode][open-drawer]") {
+  // The sink counter's top drawer stands open (left so by an earlier task): it covers the
+  // floor from which the cup on the counter above is within reach. The fetch closes it and
+  // then finds a base pose, instead of failing with no base pose for the cup.
+  test::TempDir dir("open-drawer");
+  const KitchenLayout::Frame& counter = layout().region("sink_counter_middle");
+  EpisodeOptions options =
+      one_object_episode(dir.path(), 3, "cup", "Cup", "sink_counter_middle",
+                         {counter.pos[0], counter.pos[1] - 0.05, counter.pos[2]}, "right");
+  bool opened = false;
+  options.on_step = [&](World& world) {
+    if (opened) return;
+    world.set_opening_degree("drawer_sink_top", 1.0);
+    opened = true;
+  };
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  const recorder::EpisodeData data = load(result.episode_db);
+  for (const auto& f : data.failures) {
+    CHECK_FALSE(f.message.rfind("no base pose for cup", 0) == 0);
+  }
+  const auto closed = contexts_of(data, "ClosingAContainer");
+  REQUIRE(!closed.empty());
+  CHECK(*closed.front()->success);
+  const auto* pick = test::find_context(data, "PickingUpAnObject");
+  REQUIRE(pick);
+  CHECK(pick->start_sim > *closed.front()->end_sim);
+}
+
 TEST_CASE("table setting: a robot boxed in stops searching for drives that cannot exist",
           "[plans][episode][boxed-in]") {
   // Four laundry baskets around the start leave no way out. After a few exhausted path
