@@ -31,6 +31,8 @@ std::string env(const char* name) {
 void add_run_command(CLI::App& app) {
   struct Args {
     std::string variance, day, meal, out, models, knowledge, seed, frames;
+    std::string frames_camera = "top";
+    double frames_period = 1.0;
     std::vector<std::string> attendants;
     bool exports = false;
   };
@@ -52,8 +54,15 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--knowledge", args->knowledge, "knowledge directory");
   cmd->add_flag("--export", args->exports, "also write episode.owl/.dot/tf.json/designators");
   cmd->add_option("--frames", args->frames,
-                  "write a PNG of the top camera per simulated second into DIR (default "
+                  "write PNGs of --frames-camera every --frames-period into DIR (default "
                   "AUTOEXP_FRAMES_DIR, set by autoexp replay --frames); changes nothing recorded");
+  cmd->add_option("--frames-camera", args->frames_camera,
+                  "camera of --frames: top, overview, meal_table_view or head_camera (the "
+                  "robot's)")
+      ->capture_default_str();
+  cmd->add_option("--frames-period", args->frames_period, "simulated seconds between --frames")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->callback([args] {
     plans::EpisodeOptions options;
     // Seed.
@@ -95,7 +104,7 @@ void add_run_command(CLI::App& app) {
     const std::string frames_dir = !args->frames.empty() ? args->frames : env("AUTOEXP_FRAMES_DIR");
     std::unique_ptr<FrameWriter> frames;
     if (!frames_dir.empty()) {
-      frames = std::make_unique<FrameWriter>(frames_dir);
+      frames = std::make_unique<FrameWriter>(frames_dir, args->frames_period, args->frames_camera);
       options.on_step = [&frames](World& world) { frames->on_step(world); };
     }
     plans::EpisodeResult result;
