@@ -13,12 +13,14 @@ namespace autoexp::planner {
 namespace {
 
 // Collision bits in the planning copy: bit 0 the environment, bit 1 the robot's body (base,
-// torso, head), bit 2+i arm i (with what it holds). The environment never meets itself, the
-// body never itself, an arm never its own links (its joint limits keep them apart), so such
-// pairs never reach MuJoCo's narrow phase.
+// torso, head), bits 2-3 the arms' links, bits 4-5 what each arm holds. The environment
+// never meets itself, the body never itself, an arm never its own links (its joint limits
+// keep them apart), so such pairs never reach MuJoCo's narrow phase; a held object does meet
+// the arm holding it (a plate held at its rim can swing into the forearm).
 constexpr int kEnvBit = 1;
 constexpr int kBodyBit = 2;
 constexpr int arm_bit(int arm) { return 4 << arm; }
+constexpr int held_bit(int arm) { return 16 << arm; }
 
 }  // namespace
 
@@ -71,7 +73,7 @@ void PlanningScene::apply_masks() {
   mjModel* m = model_.get();
   pairs_dirty_ = true;
   int all_robot = kBodyBit;
-  for (int a = 0; a < robot_.arm_count(); ++a) all_robot |= arm_bit(a);
+  for (int a = 0; a < robot_.arm_count(); ++a) all_robot |= arm_bit(a) | held_bit(a);
   for (int g = 0; g < m->ngeom; ++g) {
     const int body = m->geom_bodyid[g];
     const bool collidable = original_contype_[g] != 0 || original_conaffinity_[g] != 0;
@@ -86,8 +88,9 @@ void PlanningScene::apply_masks() {
       m->geom_conaffinity[g] = 0;
       m->geom_margin[g] = 0;
     } else if (robot_like) {
-      const int arm = attached_arm_[body] >= 0 ? attached_arm_[body] : robot_.arm_of_body(body);
-      const int bit = arm >= 0 ? arm_bit(arm) : kBodyBit;
+      const int held_by = attached_arm_[body];
+      const int arm = robot_.arm_of_body(body);
+      const int bit = held_by >= 0 ? held_bit(held_by) : arm >= 0 ? arm_bit(arm) : kBodyBit;
       m->geom_contype[g] = bit;
       m->geom_conaffinity[g] = kEnvBit | (all_robot & ~bit);
       m->geom_margin[g] = config_.padding;
@@ -313,6 +316,11 @@ bool PlanningScene::counts(const mjContact& contact) const {
   };
   if (arm1 >= 0 && in_hand(arm1, b2)) return false;
   if (arm2 >= 0 && in_hand(arm2, b1)) return false;
+  // Against the rest of the arm holding it, only real penetration counts: right after a grasp
+  // the object may lie closer to the wrist than the padding.
+  if ((arm1 >= 0 && robot_.arm_of_body(b2) == arm1) ||
+      (arm2 >= 0 && robot_.arm_of_body(b1) == arm2))
+    return contact.dist < 0.0;
   return robot1 || robot2 || arm1 >= 0 || arm2 >= 0;
 }
 
@@ -365,10 +373,18 @@ void PlanningScene::build_pairs() {
         largest = std::max(largest, m->geom_rbound[g]);
     reach += largest + config_.padding;
   }
+  // In arm focus the held object moves against the links of the arm holding it, too.
+  auto holds = [&](int g1, int g2) {
+    if (focus_ != Focus::kArm || attached_arm_[m->geom_bodyid[g1]] != focus_arm_) return false;
+    const int b2 = m->geom_bodyid[g2];
+    const auto& hand = robot_.arm(focus_arm_).hand_bodies;
+    return robot_.arm_of_body(b2) == focus_arm_ &&
+           std::find(hand.begin(), hand.end(), b2) == hand.end();
+  };
   for (int g1 = 0; g1 < m->ngeom; ++g1) {
     if (!enabled(g1) || !moving(g1)) continue;
     for (int g2 = 0; g2 < m->ngeom; ++g2) {
-      if (g1 == g2 || !enabled(g2) || moving(g2)) continue;
+      if (g1 == g2 || !enabled(g2) || (moving(g2) && !holds(g1, g2))) continue;
       const bool robot2 =
           robot_.is_robot_body(m->geom_bodyid[g2]) || attached_arm_[m->geom_bodyid[g2]] >= 0;
       if (focus_ == Focus::kRobot && robot2) continue;  // rigid robot: self pairs never change
@@ -402,7 +418,10 @@ Collision PlanningScene::describe(const mjContact& c) const {
   const mjModel* m = model_.get();
   int b1 = m->geom_bodyid[c.geom1];
   int b2 = m->geom_bodyid[c.geom2];
-  if (!robot_.is_robot_body(b1) && attached_arm_[b1] < 0) std::swap(b1, b2);
+  // The robot's side first; of a held object and a robot link, the held object.
+  if ((!robot_.is_robot_body(b1) && attached_arm_[b1] < 0) ||
+      (attached_arm_[b2] >= 0 && robot_.is_robot_body(b1)))
+    std::swap(b1, b2);
   const char* n1 = mj_id2name(m, mjOBJ_BODY, b1);
   const char* n2 = mj_id2name(m, mjOBJ_BODY, b2);
   return Collision{n1 ? n1 : fmt::format("body{}", b1), n2 ? n2 : fmt::format("body{}", b2),

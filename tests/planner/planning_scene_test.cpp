@@ -145,3 +145,41 @@ TEST_CASE("planner: focused checks agree with MuJoCo's full collision pass", "[s
   CHECK(colliding > 30);  // the sample exercised both outcomes
   CHECK(colliding < 270);
 }
+
+// A plate held at its rim reaches 0.2 m beside the hand: flexing the wrist swings it into the
+// forearm (in the world the arm then jams against its own load).
+TEST_CASE("planner: a held object counts against the arm holding it, beyond the hand", "[scene]") {
+  testing::Kitchen k;
+  const ArmModel& arm = k.scene.robot().arm(0);
+  Eigen::VectorXd q(7);
+  q << 0.5, 0.0, 0.0, -0.5, 0.0, 0.0, 0.0;  // stretched out beside the robot, in the open
+  k.scene.set_arm(0, q);
+  k.scene.forward();
+  const Pose tcp = site_pose(k.scene.data(), arm.tcp_site);
+  k.scene.register_object("plate");
+  k.scene.add_object("plate",
+                     tcp * make_pose_rpy(Eigen::Vector3d(0.0, 0.0, 0.115), M_PI / 2, 0, 0));
+  k.scene.attach_object("plate", 0);
+  auto check_both = [&](bool expected) {
+    CHECK(k.scene.in_collision() == expected);
+    auto focus = k.scene.focus_arm(0);
+    CHECK(k.scene.in_collision() == expected);
+  };
+  check_both(false);  // the fingers hold it: touching the hand is allowed
+  q[5] = -1.9;        // wrist flexed: the plate lies across the forearm
+  k.scene.set_arm(0, q);
+  check_both(true);
+  const auto hits = k.scene.collisions();
+  REQUIRE_FALSE(hits.empty());
+  for (const auto& h : hits) {
+    CHECK(h.body1 == "plate");
+    CHECK(h.body2 == "l_forearm_roll_link");
+  }
+  CHECK(hits[0].distance < -0.02);
+  // Let go, the plate stays where it was put down; the arm is free again.
+  q[5] = 0.0;
+  k.scene.set_arm(0, q);
+  k.scene.detach_object("plate");
+  k.scene.set_arm(0, arm.park);
+  check_both(false);
+}
