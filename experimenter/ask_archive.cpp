@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cmath>
 #include <cstdio>
 
 #include "experimenter/internal/sqlite.h"
+#include "learners/proportion_interval.h"
 #include "recorder/error.h"
 
 namespace autoexp::experimenter {
@@ -291,14 +291,7 @@ void join_to(std::string& out, std::string_view separator, std::string_view item
 }
 
 std::pair<double, double> wilson_interval(std::int64_t successes, std::int64_t n) {
-  if (n <= 0) return {0.0, 1.0};
-  const double z = 1.959963984540054;
-  const double p = static_cast<double>(successes) / static_cast<double>(n);
-  const double nn = static_cast<double>(n);
-  const double denom = 1 + z * z / nn;
-  const double centre = (p + z * z / (2 * nn)) / denom;
-  const double half = z * std::sqrt(p * (1 - p) / nn + z * z / (4 * nn * nn)) / denom;
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  return learners::wilson_interval(successes, n);
 }
 
 }  // namespace autoexp::experimenter

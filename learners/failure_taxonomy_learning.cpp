@@ -9,6 +9,8 @@
 #include <tuple>
 #include <vector>
 
+#include "learners/proportion_interval.h"
+
 namespace autoexp::learners {
 
 namespace {
@@ -64,11 +66,12 @@ std::string learned_strategy(const MergedNode& node, const TaxonomyLearningOptio
     const bool repeating = 2 * c.repeated >= c.tried;
     if (c.tried_with_escalation >= options.min_tries) {
       // Recorded escalations decide: a construct that survived its retries (gave the task
-      // up, say) must not be made to let the failure out, out of the top plan even.
+      // up, say) must not be made to let the failure out, out of the top plan even; nor
+      // one that may survive them often enough, for all the evidence shows.
       const long kept = c.tried_with_escalation - c.escalated;
-      const double kept_rate =
-          (static_cast<double>(kept) + 1.0) / (static_cast<double>(c.tried_with_escalation) + 2.0);
-      if (kept_rate >= options.hopeless_rate && !(repeating && kept == 0)) return {};
+      const double kept_bound =
+          wilson_interval(kept, c.tried_with_escalation, options.hopeless_z).second;
+      if (kept_bound >= options.hopeless_rate) return {};
     } else if (!repeating) {
       return {};  // older memories: only repeating the same failure shows futility
     }
@@ -163,6 +166,7 @@ nlohmann::json learn_failure_taxonomy(const ExperienceSet& set,
            {{"min_tries", options.min_tries},
             {"futile_rate", options.futile_rate},
             {"hopeless_rate", options.hopeless_rate},
+            {"hopeless_z", options.hopeless_z},
             {"episodes", set.memories.size()}}},
           {"nodes", std::move(list)}};
 }

@@ -11,8 +11,12 @@
 //    again), "escalate", so the plan hands the failure to its parent at once instead of a
 //    futile retry (looking again at a place where the object never turned up on a second
 //    look, one more base pose where no base pose ever reached the object, searching the
-//    whole kitchen for a second milk box). A construct that survived its retries (gave the
-//    task up, say) is never made to escalate.
+//    whole kitchen for a second milk box). Escalating closes a way out for a whole model
+//    version, so it takes evidence: the one-sided 95 % Wilson bound of the share of tries
+//    that the construct survived must lie below hopeless_rate (16 tries at least when it
+//    never survived one; two rescues in 30 tries are worth keeping: a second plate fetched
+//    after the first one's carry failed). A construct that survived its retries (gave the task up,
+//    say) is never made to escalate.
 // Unseen nodes keep the plans' own handlers: the search space is not closed for them.
 #pragma once
 
@@ -26,9 +30,11 @@ namespace autoexp::learners {
 struct TaxonomyLearningOptions {
   long min_tries = 6;         ///< tries of a strategy at a node before it is judged
   double futile_rate = 0.15;  ///< Laplace recovery rate (r+1)/(t+2) below which it is futile
-  /// Laplace rate of tries after which the construct did not let a failure out, below which
-  /// escalating at once loses (almost) nothing.
-  double hopeless_rate = 0.10;
+  /// Share of tries after which the construct did not let a failure out (its one-sided
+  /// upper confidence bound, at hopeless_z) below which escalating at once loses (almost)
+  /// nothing.
+  double hopeless_rate = 0.15;
+  double hopeless_z = 1.6448536269514722;  ///< one-sided 95 %
 };
 
 /// The merged taxonomy with learned strategies, in the plans' format

@@ -2,6 +2,7 @@
 // merged by node path, and strategies mapped where the evidence decides (the best of several,
 // "escalate" where nothing recovers, nothing where too little was seen).
 #include "learners/failure_taxonomy_learning.h"
+#include "learners/proportion_interval.h"
 
 #include <catch2/catch.hpp>
 
@@ -124,9 +125,16 @@ TEST_CASE("learned failure handling: futile retries escalate, the better of two 
 TEST_CASE("learned failure handling: a retry after which the failure always left anyway escalates",
           "[escalated]") {
   ExperienceSet set;
-  // Another milk box was looked for in 10 episodes; the search failed elsewhere each time
+  // Another milk box was looked for in 16 episodes; the search failed elsewhere each time
   // (not a repeat) and the failure left the construct every time: escalate at once.
-  add_memory(set, recorded("fridge", {{"other-instance", tried(10, 0, 2, 10)}}, 10));
+  add_memory(set, recorded("fridge", {{"other-instance", tried(16, 0, 2, 16)}}, 16));
+  // The same in 10 episodes is too little evidence to close that way out (its one-sided 95 %
+  // bound is 0.21), even though every retry repeated the failure.
+  add_memory(set, recorded("fridge_top_shelf", {{"other-instance", tried(10, 0, 6, 10)}}, 10));
+  // Another plate after the first one's carry failed: 2 rescues in 30 (bound 0.18) are kept;
+  // 1 in 40 (bound 0.10) is not.
+  add_memory(set, recorded("counter_top", {{"other-instance", tried(30, 2, 2, 28)}}, 30));
+  add_memory(set, recorded("sink_area_left", {{"other-instance", tried(40, 1, 2, 39)}}, 40));
   // Moving on from the counter did not recover at once, but the search found the object
   // later in 7 of 9 cases: nothing mapped.
   add_memory(set, recorded("sink_counter_left", {{"next-location", tried(9, 0, 0, 2)}}, 9));
@@ -144,7 +152,10 @@ TEST_CASE("learned failure handling: a retry after which the failure always left
   CHECK(node_at(t, "details", details("island_right")).at("strategy").is_null());
   CHECK(node_at(t, "details", details("fridge")).at("strategy") == "escalate");
   CHECK(node_at(t, "details", details("fridge")).at("strategies").at("other-instance") ==
-        tried(10, 0, 2, 10));
+        tried(16, 0, 2, 16));
+  CHECK(node_at(t, "details", details("fridge_top_shelf")).at("strategy").is_null());
+  CHECK(node_at(t, "details", details("counter_top")).at("strategy").is_null());
+  CHECK(node_at(t, "details", details("sink_area_left")).at("strategy") == "escalate");
   CHECK(node_at(t, "details", details("sink_counter_left")).at("strategy").is_null());
   CHECK(node_at(t, "details", details("sink_area")).at("strategy").is_null());
   CHECK(node_at(t, "details", details("island_left")).at("strategy").is_null());
@@ -165,4 +176,16 @@ TEST_CASE("learned failure handling: a malformed recorded taxonomy names its epi
   plain.episodes.push_back({});
   plain.memories.emplace_back();
   CHECK(learn_failure_taxonomy(plain).at("nodes").size() == 1);
+}
+
+TEST_CASE("learned failure handling: the Wilson interval of a proportion") {
+  // Reference values (Wilson 1927; e.g. R's prop.test without continuity correction).
+  const auto [lo, hi] = wilson_interval(2, 30);
+  CHECK(lo == Approx(0.01847).margin(1e-4));
+  CHECK(hi == Approx(0.21324).margin(1e-4));
+  CHECK(wilson_interval(0, 16, kZ95OneSided).first == 0.0);
+  CHECK(wilson_interval(0, 16, kZ95OneSided).second ==
+        Approx(2.7055 / (16 + 2.7055)).epsilon(1e-3));
+  CHECK(wilson_interval(5, 5).second == 1.0);
+  CHECK(wilson_interval(0, 0) == std::pair<double, double>{0.0, 1.0});
 }

@@ -227,13 +227,13 @@ TEST_CASE("load_experience_models reads a model version and reports bad ones") {
 }
 
 TEST_CASE("the learned failure taxonomy loads into the plans and maps its strategies") {
-  // Two episodes in which looking again at the sink never found the cup (7 tries, each
-  // ending with the failure leaving the construct).
+  // Two episodes in which looking again at the sink never found the cup (8 tries each, each
+  // ending with the failure leaving the construct: 16 in all, enough to escalate).
   FailureTaxonomy recorded;
   const nlohmann::json details{{"location", "sink_area"}, {"object-type", "cup"}};
   const int leaf =
       recorded.observe("InspectingLocation", "PerceivingObjects", "ObjectNotFound", details);
-  for (int i = 0; i < 7; ++i) {
+  for (int i = 0; i < 8; ++i) {
     recorded.record_try(leaf, "look-again");
     recorded.record_repeat(leaf, "look-again");
     recorded.record_escalation(leaf, "look-again");
@@ -251,7 +251,7 @@ TEST_CASE("the learned failure taxonomy loads into the plans and maps its strate
       learned.find("InspectingLocation", "PerceivingObjects", "ObjectNotFound", details);
   REQUIRE(node > 0);
   CHECK(learned.strategy_for(node) == "escalate");
-  CHECK(learned.node(node).strategies.at("look-again").tried == 14);
+  CHECK(learned.node(node).strategies.at("look-again").tried == 16);
   // Elsewhere the plan's own handlers decide.
   CHECK_FALSE(learned.strategy_for(learned.find("InspectingLocation", "PerceivingObjects")));
 }
