@@ -418,10 +418,9 @@ Collision PlanningScene::describe(const mjContact& c) const {
   const mjModel* m = model_.get();
   int b1 = m->geom_bodyid[c.geom1];
   int b2 = m->geom_bodyid[c.geom2];
-  // The robot's side first; of a held object and a robot link, the held object.
-  if ((!robot_.is_robot_body(b1) && attached_arm_[b1] < 0) ||
-      (attached_arm_[b2] >= 0 && robot_.is_robot_body(b1)))
-    std::swap(b1, b2);
+  // The robot's side first (a robot link before the object it touched, held or not).
+  if (!robot_.is_robot_body(b1) && attached_arm_[b1] < 0) std::swap(b1, b2);
+  if (robot_.is_robot_body(b2) && !robot_.is_robot_body(b1)) std::swap(b1, b2);
   const char* n1 = mj_id2name(m, mjOBJ_BODY, b1);
   const char* n2 = mj_id2name(m, mjOBJ_BODY, b2);
   return Collision{n1 ? n1 : fmt::format("body{}", b1), n2 ? n2 : fmt::format("body{}", b2),

@@ -171,9 +171,9 @@ TEST_CASE("planner: a held object counts against the arm holding it, beyond the 
   check_both(true);
   const auto hits = k.scene.collisions();
   REQUIRE_FALSE(hits.empty());
-  for (const auto& h : hits) {
-    CHECK(h.body1 == "plate");
-    CHECK(h.body2 == "l_forearm_roll_link");
+  for (const auto& h : hits) {  // the robot's side first
+    CHECK(h.body1 == "l_forearm_roll_link");
+    CHECK(h.body2 == "plate");
   }
   CHECK(hits[0].distance < -0.02);
   // Let go, the plate stays where it was put down; the arm is free again.
