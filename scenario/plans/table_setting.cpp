@@ -256,6 +256,40 @@ Designator first_allowed(const std::vector<Designator>& matches, const Designato
       {{"object-type", wanted.text("type")}, {"location", wanted.text("location")}});
 }
 
+/// Goes to `container`'s handle and closes it with a free arm (left open if that fails).
+void close_at_its_handle(const std::string& container) {
+  Robot& r = robot();
+  with_failure_handling(
+      [&] {
+        const Container& c = r.knowledge().container(container);
+        const std::string arm = opening_arm(c);
+        if (arm.empty()) throw ArticulationFailed("no free arm", {{"location", container}});
+        // A drawer's handle has moved out with it; a door is closed from where it was opened.
+        const Vec3 handle = c.kind == Container::Kind::kPrismatic
+                                ? r.world().site_pose(c.handle_site).position
+                                : c.handle_position;
+        approach(
+            r.decisions().base_poses(
+                Designator::location({{"name", container},
+                                      {"knowledge-base-pose", handle_stand_pose(c, handle, arm)}}),
+                handle[0], handle[1], "grasp", r.situation()),
+            container);
+        close_container(container, arm);
+      },
+      on<PlanFailure>("leave-open", [](const PlanFailure&) { return Recovery::kGiveUp; }));
+}
+
+/// Containers standing open (the robot's or not) other than `keep`'s: doors and drawers that
+/// may cover the floor in front of a place.
+std::vector<std::string> other_open_containers(const std::string& keep) {
+  Robot& r = robot();
+  std::vector<std::string> out;
+  for (const auto& name : r.knowledge().containers()) {
+    if (name != keep && r.world().opening_degree(name) > 0.02) out.push_back(name);
+  }
+  return out;
+}
+
 }  // namespace
 
 // --- search ------------------------------------------------------------------------------
@@ -304,29 +338,51 @@ const Plan<Designator(const Designator&, const Designator&)> inspect_location{
         // A door moved part of the way is grasped again from where the robot now stands.
         RetryCounter regrasp_door(1);
         double degree_before = r.world().opening_degree(container_name);
-        with_failure_handling(
-            [&] {
-              open_container(container_name, arm,
-                             c.kind == Container::Kind::kPrismatic
-                                 ? 1.0
-                                 : std::min(1.0, c.open_degree + r.config().door_margin));
-            },
-            on<ManipulationFailure>("partly-open", [&](const PlanFailure&) {
-              const double degree = r.world().opening_degree(container_name);
-              if (!r.world().is_open(container_name)) {
-                if (degree > degree_before + 0.05 && regrasp_door.do_retry() == Recovery::kRetry) {
-                  degree_before = degree;
-                  return Recovery::kRetry;
+        auto open_it = [&] {
+          with_failure_handling(
+              [&] {
+                open_container(container_name, arm,
+                               c.kind == Container::Kind::kPrismatic
+                                   ? 1.0
+                                   : std::min(1.0, c.open_degree + r.config().door_margin));
+              },
+              on<ManipulationFailure>("partly-open", [&](const PlanFailure&) {
+                const double degree = r.world().opening_degree(container_name);
+                if (!r.world().is_open(container_name)) {
+                  if (degree > degree_before + 0.05 &&
+                      regrasp_door.do_retry() == Recovery::kRetry) {
+                    degree_before = degree;
+                    return Recovery::kRetry;
+                  }
+                  // Left ajar: the set-table's clean-up closes it again.
+                  if (degree > 0.02) r.opened(container_name);
+                  return Recovery::kEscalate;
                 }
-                // Left ajar: the set-table's clean-up closes it again.
-                if (degree > 0.02) r.opened(container_name);
-                return Recovery::kEscalate;
-              }
-              const int a = r.body().arm(arm);
-              if (r.body().held_object(a).empty()) r.body().release(a);
-              r.opened(container_name);
-              return Recovery::kGiveUp;
-            }));
+                const int a = r.body().arm(arm);
+                if (r.body().held_object(a).empty()) r.body().release(a);
+                r.opened(container_name);
+                return Recovery::kGiveUp;
+              }));
+        };
+        // A door or drawer standing open elsewhere (searched and left open, or a close that
+        // failed) can keep the base from backing off with a door, or a door from swinging
+        // (an island drawer behind the robot at the fridge): those are closed once, and the
+        // robot goes back to this handle and tries again.
+        bool closed_others = false;
+        auto close_others = [&](const PlanFailure&) {
+          if (closed_others || r.world().is_open(container_name)) return Recovery::kEscalate;
+          const std::vector<std::string> open = other_open_containers(container_name);
+          if (open.empty()) return Recovery::kEscalate;
+          closed_others = true;
+          for (const auto& other : open) close_at_its_handle(other);
+          approach(r.decisions().base_poses(target, region.position[0], region.position[1], "grasp",
+                                            r.situation()),
+                   name);
+          degree_before = r.world().opening_degree(container_name);
+          return Recovery::kRetry;
+        };
+        with_failure_handling(open_it, on<ManipulationFailure>("close-others", close_others),
+                              on<NavigationFailure>("close-others", close_others));
         const std::string container = location.container;
         close_again =
             on_abandon("close " + container, [container, arm] { close_container(container, arm); });
@@ -449,40 +505,6 @@ const Plan<Designator(const Designator&, const Designator&)> pick_up_object{
       r.believe(held);
       return held;
     }};
-
-/// Goes to `container`'s handle and closes it with a free arm (left open if that fails).
-void close_at_its_handle(const std::string& container) {
-  Robot& r = robot();
-  with_failure_handling(
-      [&] {
-        const Container& c = r.knowledge().container(container);
-        const std::string arm = opening_arm(c);
-        if (arm.empty()) throw ArticulationFailed("no free arm", {{"location", container}});
-        // A drawer's handle has moved out with it; a door is closed from where it was opened.
-        const Vec3 handle = c.kind == Container::Kind::kPrismatic
-                                ? r.world().site_pose(c.handle_site).position
-                                : c.handle_position;
-        approach(
-            r.decisions().base_poses(
-                Designator::location({{"name", container},
-                                      {"knowledge-base-pose", handle_stand_pose(c, handle, arm)}}),
-                handle[0], handle[1], "grasp", r.situation()),
-            container);
-        close_container(container, arm);
-      },
-      on<PlanFailure>("leave-open", [](const PlanFailure&) { return Recovery::kGiveUp; }));
-}
-
-/// Containers standing open (the robot's or not) other than `keep`'s: doors and drawers that
-/// may cover the floor in front of a place.
-std::vector<std::string> other_open_containers(const std::string& keep) {
-  Robot& r = robot();
-  std::vector<std::string> out;
-  for (const auto& name : r.knowledge().containers()) {
-    if (name != keep && r.world().opening_degree(name) > 0.02) out.push_back(name);
-  }
-  return out;
-}
 
 const Plan<void()> close_searched_containers{
     kClosingSearchedContainers, {}, [] {

@@ -563,6 +563,42 @@ TEST_CASE("table setting: a milk box on the fridge's top shelf is seen past the 
   CHECK(*inspect->success);
 }
 
+TEST_CASE("table setting: a drawer left open behind the robot is closed to open the fridge",
+          "[plans][episode][fridge][open-drawer]") {
+  // The island's left drawer stands pulled out (searched and left open by an earlier task):
+  // the robot at the fridge's handle has it at its back, and opening the door, which swings
+  // towards the robot, needs the floor the drawer covers. The opening closes the drawer and
+  // tries again instead of giving the fridge up.
+  test::TempDir dir("fridge-drawer");
+  EpisodeOptions options = small_episode(dir.path(), 3);
+  options.scene = SceneSpec{};
+  options.scene->robot_start = {-1.5, 0.6, M_PI};
+  options.scene->objects.push_back(
+      {"milk_box_0", "milk_box", "fridge_top_shelf", {-2.48, 0.69, 1.14}, 0.3, true, "needed"});
+  Task milk;
+  milk.object = {"milk_box", "MilkBox"};
+  milk.destination = cup_task().destination;
+  milk.destination.anywhere = true;
+  milk.destination.regions = {};
+  options.tasks = std::vector<Task>{milk};
+  options.context = {{"search-locations", {"fridge_top_shelf"}}};
+  bool opened_drawer = false;
+  options.on_step = [&](World& world) {
+    if (opened_drawer) return;
+    world.set_opening_degree("island_drawer_left", 1.0);
+    opened_drawer = true;
+  };
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  const recorder::EpisodeData data = load(result.episode_db);
+  const auto opened = contexts_of(data, "OpeningAContainer");
+  REQUIRE(!opened.empty());
+  CHECK(*opened.back()->success);
+  const auto* inspect = test::find_context(data, "InspectingLocation");
+  REQUIRE(inspect);
+  CHECK(*inspect->success);
+}
+
 TEST_CASE("table setting: the cup the task names is the one picked up, not its neighbour",
           "[plans][episode][instance]") {
   // Two cups side by side; the task names the second and where it is. From the grasp pose
