@@ -124,4 +124,9 @@ TEST_CASE("world: tablesetter rejects bad input with exit code 2", "[world][cli]
   const Run json = tablesetter("render --out /tmp/x.png --variance '{oops'");
   CHECK(json.code == 2);
   CHECK(json.out.find("not valid JSON") != std::string::npos);
+  // Frames at no interval: refused before any episode runs (CLI11's own exit code).
+  const Run period = tablesetter("run --out /tmp/x --frames /tmp/x --frames-period 0");
+  CHECK(period.code != 0);
+  CHECK(period.out.find("--frames-period") != std::string::npos);
+  CHECK(period.out.find("world ready") == std::string::npos);
 }
