@@ -63,6 +63,10 @@ std::string learned_strategy(const MergedNode& node, const TaxonomyLearningOptio
   if (least_tried) return least_tried->first;
   for (const auto& [name, c] : node.strategies) {
     if (name == "escalate" || c.tried < options.min_tries) continue;
+    // A rescue seen here proves the way out: handing the failure on would lose it, and what
+    // the parent does instead (searching the rest of the kitchen for an object lying here
+    // unseen at the first look) costs more than the retry.
+    if (c.recovered > 0) return {};
     const bool repeating = 2 * c.repeated >= c.tried;
     if (c.tried_with_escalation >= options.min_tries) {
       // Recorded escalations decide: a construct that survived its retries (gave the task

@@ -15,8 +15,10 @@
 //    version, so it takes evidence: the one-sided 95 % Wilson bound of the share of tries
 //    that the construct survived must lie below hopeless_rate (16 tries at least when it
 //    never survived one; two rescues in 30 tries are worth keeping: a second plate fetched
-//    after the first one's carry failed). A construct that survived its retries (gave the task up,
-//    say) is never made to escalate.
+//    after the first one's carry failed). A strategy that ever recovered at the node is never
+//    escalated away (looking again found the plate 4 times in 68 at the island; without the
+//    second look the search went through the whole kitchen and the task was lost), nor is a
+//    construct that survived its retries (gave the task up, say).
 // Unseen nodes keep the plans' own handlers: the search space is not closed for them.
 #pragma once
 

@@ -131,10 +131,13 @@ TEST_CASE("learned failure handling: a retry after which the failure always left
   // The same in 10 episodes is too little evidence to close that way out (its one-sided 95 %
   // bound is 0.21), even though every retry repeated the failure.
   add_memory(set, recorded("fridge_top_shelf", {{"other-instance", tried(10, 0, 6, 10)}}, 10));
-  // Another plate after the first one's carry failed: 2 rescues in 30 (bound 0.18) are kept;
-  // 1 in 40 (bound 0.10) is not.
+  // Another plate after the first one's carry failed: 2 rescues in 30 (bound 0.18) are kept.
   add_memory(set, recorded("counter_top", {{"other-instance", tried(30, 2, 2, 28)}}, 30));
-  add_memory(set, recorded("sink_area_left", {{"other-instance", tried(40, 1, 2, 39)}}, 40));
+  // Survived once in 40 (bound 0.10) without a rescue (the task was given up): escalate.
+  add_memory(set, recorded("sink_area_left", {{"other-instance", tried(40, 0, 2, 39)}}, 40));
+  // Looking again found the plate once in 80: rare, but a rescue the parent's search of the
+  // rest of the kitchen would lose; kept although the construct survived 1 in 80 (bound 0.06).
+  add_memory(set, recorded("drawer_sink_top", {{"look-again", tried(80, 1, 40, 79)}}, 80));
   // Moving on from the counter did not recover at once, but the search found the object
   // later in 7 of 9 cases: nothing mapped.
   add_memory(set, recorded("sink_counter_left", {{"next-location", tried(9, 0, 0, 2)}}, 9));
@@ -156,6 +159,7 @@ TEST_CASE("learned failure handling: a retry after which the failure always left
   CHECK(node_at(t, "details", details("fridge_top_shelf")).at("strategy").is_null());
   CHECK(node_at(t, "details", details("counter_top")).at("strategy").is_null());
   CHECK(node_at(t, "details", details("sink_area_left")).at("strategy") == "escalate");
+  CHECK(node_at(t, "details", details("drawer_sink_top")).at("strategy").is_null());
   CHECK(node_at(t, "details", details("sink_counter_left")).at("strategy").is_null());
   CHECK(node_at(t, "details", details("sink_area")).at("strategy").is_null());
   CHECK(node_at(t, "details", details("island_left")).at("strategy").is_null());
