@@ -170,6 +170,24 @@ EpisodeOptions one_object_episode(const std::filesystem::path& out, std::uint64_
   return options;
 }
 
+/// A milk box on the fridge's top shelf, to go anywhere on the meal table; the robot starts
+/// south of the fridge and only the top shelf is searched.
+EpisodeOptions fridge_milk_episode(const std::filesystem::path& out) {
+  EpisodeOptions options = small_episode(out, 3);
+  options.scene = SceneSpec{};
+  options.scene->robot_start = {-1.5, 0.6, M_PI};
+  options.scene->objects.push_back(
+      {"milk_box_0", "milk_box", "fridge_top_shelf", {-2.48, 0.69, 1.14}, 0.3, true, "needed"});
+  Task milk;
+  milk.object = {"milk_box", "MilkBox"};
+  milk.destination = cup_task().destination;
+  milk.destination.anywhere = true;
+  milk.destination.regions = {};
+  options.tasks = std::vector<Task>{milk};
+  options.context = {{"search-locations", {"fridge_top_shelf"}}};
+  return options;
+}
+
 TEST_CASE("table setting: a closed drawer is opened for a knife, searched, and closed again",
           "[plans][episode][drawer]") {
   test::TempDir dir("drawer");
@@ -536,18 +554,7 @@ TEST_CASE("table setting: a milk box on the fridge's top shelf is seen past the 
   // The door is hinged at its south edge and swings out to the south, where the robot stands
   // to open it; from there the door hides the shelves. Only the top shelf is searched.
   test::TempDir dir("fridge");
-  EpisodeOptions options = small_episode(dir.path(), 3);
-  options.scene = SceneSpec{};
-  options.scene->robot_start = {-1.5, 0.6, M_PI};
-  options.scene->objects.push_back(
-      {"milk_box_0", "milk_box", "fridge_top_shelf", {-2.48, 0.69, 1.14}, 0.3, true, "needed"});
-  Task milk;
-  milk.object = {"milk_box", "MilkBox"};
-  milk.destination = cup_task().destination;
-  milk.destination.anywhere = true;
-  milk.destination.regions = {};
-  options.tasks = std::vector<Task>{milk};
-  options.context = {{"search-locations", {"fridge_top_shelf"}}};
+  EpisodeOptions options = fridge_milk_episode(dir.path());
   const EpisodeResult result = run_episode(options);
   INFO(result.tasks.dump());
   const recorder::EpisodeData data = load(result.episode_db);
@@ -570,18 +577,7 @@ TEST_CASE("table setting: a drawer left open behind the robot is closed to open 
   // towards the robot, needs the floor the drawer covers. The opening closes the drawer and
   // tries again instead of giving the fridge up.
   test::TempDir dir("fridge-drawer");
-  EpisodeOptions options = small_episode(dir.path(), 3);
-  options.scene = SceneSpec{};
-  options.scene->robot_start = {-1.5, 0.6, M_PI};
-  options.scene->objects.push_back(
-      {"milk_box_0", "milk_box", "fridge_top_shelf", {-2.48, 0.69, 1.14}, 0.3, true, "needed"});
-  Task milk;
-  milk.object = {"milk_box", "MilkBox"};
-  milk.destination = cup_task().destination;
-  milk.destination.anywhere = true;
-  milk.destination.regions = {};
-  options.tasks = std::vector<Task>{milk};
-  options.context = {{"search-locations", {"fridge_top_shelf"}}};
+  EpisodeOptions options = fridge_milk_episode(dir.path());
   bool opened_drawer = false;
   options.on_step = [&](World& world) {
     if (opened_drawer) return;
