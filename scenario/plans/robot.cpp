@@ -50,6 +50,15 @@ void Robot::closed(const std::string& container) {
   no_path_drives_ = 0;  // the way may be free now
 }
 
+void Robot::looked_for(const std::string& type, const std::string& location) {
+  ++looks_[{type, location}];
+}
+
+int Robot::looks_for(const std::string& type, const std::string& location) const {
+  const auto it = looks_.find({type, location});
+  return it == looks_.end() ? 0 : it->second;
+}
+
 namespace {
 bool same_stand(const Vec3& a, const Vec3& b) {
   return std::hypot(a[0] - b[0], a[1] - b[1]) < 0.02 && std::abs(a[2] - b[2]) < 0.05;

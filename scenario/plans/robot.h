@@ -82,6 +82,10 @@ class Robot {
   /// Where each held object was picked up (its perceived designator then), by object name:
   /// where it goes back when a fetch is abandoned.
   std::map<std::string, Designator>& picked_from() { return picked_from_; }
+  /// Counts one look for objects of `type` at `location` (each perception of a search).
+  void looked_for(const std::string& type, const std::string& location);
+  /// Looks for objects of `type` at `location` so far in the episode.
+  int looks_for(const std::string& type, const std::string& location) const;
 
  private:
   World* world_;
@@ -95,6 +99,7 @@ class Robot {
   std::vector<std::string> opened_;
   std::set<std::string> placed_;
   std::map<std::string, Designator> picked_from_;
+  std::map<std::pair<std::string, std::string>, int> looks_;  // by (object type, location)
   Vec3 no_path_from_{};
   int no_path_drives_ = 0;
 };

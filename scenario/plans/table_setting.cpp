@@ -415,7 +415,10 @@ const Plan<Designator(const Designator&, const Designator&)> inspect_location{
       look_towards({region.position[0], region.position[1], region.position[2] + 0.05}, name);
       RetryCounter look_again(r.config().search_retries);
       const std::vector<Designator> matches = with_failure_handling(
-          [&] { return perceive_objects(object.with("location", name)); },
+          [&] {
+            r.looked_for(object.text("type"), name);
+            return perceive_objects(object.with("location", name));
+          },
           on<ObjectNotFound>("look-again", [&](const auto&) {
             if (look_again.do_retry() == Recovery::kEscalate) return Recovery::kEscalate;
             if (behind_door) {
@@ -439,7 +442,20 @@ const Plan<Designator(const Designator&)> search_object{
         throw ObjectNotFound("no place to search for " + object.text("type"),
                              {{"object-type", object.text("type")}});
       }
-      ResidenceCandidate place = places.next_solution();
+      // Places of the first round, with the looks there before it: the places looked into
+      // only once (a learned escalation skipped looking again, or no retries were allowed)
+      // are searched once more, in the same order, when the first round found nothing — the
+      // general way comes back when the learned one yields nothing (thesis 6.1.3: the search
+      // space is never closed for good). Batch 0 looks twice everywhere: no second round.
+      const std::string type = object.text("type");
+      std::vector<std::pair<ResidenceCandidate, int>> first_round;
+      std::size_t second_round = 0;  // next place of the first round to reconsider
+      ResidenceCandidate place;
+      auto visit = [&](ResidenceCandidate next) {
+        first_round.emplace_back(next, r.looks_for(type, next.location));
+        place = std::move(next);
+      };
+      visit(places.next_solution());
       Designator found = with_failure_handling(
           [&] {
             return inspect_location(object, Designator::location({{"name", place.location},
@@ -447,9 +463,18 @@ const Plan<Designator(const Designator&)> search_object{
                                                                   {"source", place.source}}));
           },
           on<PlanFailure>("next-location", [&](const PlanFailure&) {
-            if (!places.has_solutions()) return Recovery::kEscalate;
-            place = places.next_solution();
-            return Recovery::kRetry;
+            if (places.has_solutions()) {
+              visit(places.next_solution());
+              return Recovery::kRetry;
+            }
+            while (second_round < first_round.size()) {
+              const auto& [candidate, looks_before] = first_round[second_round++];
+              if (r.looks_for(type, candidate.location) - looks_before == 1) {
+                place = candidate;
+                return Recovery::kRetry;
+              }
+            }
+            return Recovery::kEscalate;
           }));
       object.equate(found);
       return found;

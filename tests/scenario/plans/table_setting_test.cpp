@@ -392,6 +392,69 @@ TEST_CASE("table setting: an absent object gives object-not-found, escalated and
   CHECK(*test::find_context(data, "SettingATable")->success);
 }
 
+TEST_CASE("table setting: a place looked into once is searched again when the search found nothing",
+          "[plans][episode][second-round]") {
+  // One look per place (as when learning escalated looking again), and the cup on the sink
+  // counter unseen at the first look (its geoms hidden from the camera's rays until the robot
+  // has been at the counter and left it). The first round misses it at the counter and at the
+  // island; the second round finds it at the counter.
+  test::TempDir dir("second-round");
+  EpisodeOptions options = small_episode(dir.path(), 3);
+  options.plan.search_retries = 0;
+  options.context = {{"search-locations", {"sink_area", "island_right"}}};
+  std::vector<std::pair<int, int>> hidden;  // (geom, its group)
+  bool was_near = false, shown = false;
+  options.on_step = [&](World& world) {
+    mjModel* m = world.model();
+    const int body = world.object_body("cup_0");
+    if (hidden.empty() && !shown) {
+      for (int g = 0; g < m->ngeom; ++g) {
+        if (m->geom_bodyid[g] != body && m->body_parentid[m->geom_bodyid[g]] != body) continue;
+        hidden.emplace_back(g, m->geom_group[g]);
+        m->geom_group[g] = 5;  // no perception ray sees group 5
+      }
+    }
+    const Vec3 base = world.base_pose();
+    const Vec3 cup = world.object_pose("cup_0").position;
+    const double d = std::hypot(base[0] - cup[0], base[1] - cup[1]);
+    was_near = was_near || d < 1.2;
+    if (was_near && d > 1.8 && !shown) {
+      for (const auto& [g, group] : hidden) m->geom_group[g] = static_cast<mjtByte>(group);
+      shown = true;
+    }
+  };
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  CHECK(shown);
+  const recorder::EpisodeData data = load(result.episode_db);
+  std::vector<std::string> inspected;
+  for (const auto* c : contexts_of(data, "InspectingLocation")) {
+    const auto* where = test::find_parameter(data, c->id, "location");
+    REQUIRE(where);
+    inspected.push_back(std::get<std::string>(where->value) + (*c->success ? "+" : "-"));
+  }
+  CHECK(inspected == std::vector<std::string>{"sink_area-", "island_right-", "sink_area+"});
+  CHECK(test::count_contexts(data, "PickingUpAnObject") >= 1);
+}
+
+TEST_CASE("table setting: an absent object looked for once per place is looked for twice",
+          "[plans][episode][absent][second-round]") {
+  test::TempDir dir("absent-once");
+  EpisodeOptions options = small_episode(dir.path(), 7);
+  options.plan.search_retries = 0;
+  Task bowl;
+  bowl.object = {"bowl", "Bowl"};
+  bowl.destination = cup_task().destination;
+  options.tasks = std::vector<Task>{bowl};
+  options.context = {{"search-locations", {"island_right", "sink_area"}}};
+  const EpisodeResult result = run_episode(options);
+  CHECK(result.outcome == "failed: ObjectNotFound");
+  const recorder::EpisodeData data = load(result.episode_db);
+  // Two rounds of one look each, then the search gives up: it does not go round for ever.
+  CHECK(test::count_contexts(data, "InspectingLocation") == 4);
+  CHECK(test::count_contexts(data, "PerceivingObjects") == 4);
+}
+
 TEST_CASE("table setting: a blocked base pose is handled by another sample",
           "[plans][episode][blocked]") {
   test::TempDir dir("blocked");
