@@ -39,20 +39,33 @@ std::optional<std::string> HandlingScope::caught(const PlanFailure& failure) {
 void HandlingScope::handling(const PlanFailure& failure, const std::string& strategy) {
   (void)failure;
   pending_strategy_ = strategy;
-  frame_.runtime().taxonomy().record_try(pending_node_, strategy);
-  tried_.emplace_back(pending_node_, strategy);
   frame_.annotate(recorder::ParameterKind::kAnnotation, "strategy", strategy);
+}
+
+// A strategy counts as tried when its handler acted (retried or gave the body up), not when
+// it declined because it had nothing left (the last place searched, the retries used up):
+// a decline changes nothing, and counting it made the strategy look hopeless where it was
+// merely exhausted (next-location at the last place of every search).
+void HandlingScope::acted() {
+  if (pending_strategy_.empty()) return;
+  frame_.runtime().taxonomy().record_try(pending_node_, pending_strategy_);
+  tried_.emplace_back(pending_node_, pending_strategy_);
 }
 
 void HandlingScope::escalate(const PlanFailure& failure) {
   pending_node_ = -1;
+  pending_strategy_.clear();
   frame_.rethrown(failure);
   frame_.annotate(recorder::ParameterKind::kAnnotation, "attempts", attempts_);
 }
 
-void HandlingScope::retrying() { ++attempts_; }
+void HandlingScope::retrying() {
+  ++attempts_;
+  acted();
+}
 
 void HandlingScope::gave_up() {
+  acted();
   settled_ = true;
   pending_node_ = -1;
   frame_.annotate(recorder::ParameterKind::kAnnotation, "gave-up", true);

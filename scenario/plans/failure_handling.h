@@ -75,7 +75,8 @@ class HandlingScope {
   PlanFrame& frame() { return frame_; }
   /// Records the catch, matches the taxonomy and returns the taxonomy's strategy, if any.
   std::optional<std::string> caught(const PlanFailure& failure);
-  /// Notes which strategy handles the failure now (tries are counted per taxonomy node).
+  /// Notes which strategy handles the failure now (a try is counted per taxonomy node once
+  /// its handler retries or gives up, not when it escalates).
   void handling(const PlanFailure& failure, const std::string& strategy);
   /// The failure escalates: recorded as rethrown.
   void escalate(const PlanFailure& failure);
@@ -94,6 +95,8 @@ class HandlingScope {
   std::string pending_strategy_;
   std::vector<std::pair<int, std::string>> tried_;  // (node, strategy) of every try here
   bool settled_ = false;                            // succeeded or gave up
+
+  void acted();  // the pending strategy's handler retried or gave up: a try
 };
 
 template <typename F>

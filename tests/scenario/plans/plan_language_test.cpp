@@ -233,9 +233,11 @@ TEST_CASE("plans: the tries of a construct left by a failure count as escalated"
   const auto& stats = runtime.taxonomy()
                           .node(runtime.taxonomy().find("Parent", "Grasping", "ManipulationFailed"))
                           .strategies.at("again");
-  CHECK(stats.tried == 2);
+  // The retry is a try; the handler declining the second failure (its retry used up) is not.
+  CHECK(stats.tried == 1);
   CHECK(stats.recovered == 0);
-  CHECK(stats.escalated == 2);
+  CHECK(stats.escalated == 1);
+  CHECK(stats.repeated == 1);
   // A failure no handler takes leaves the construct too.
   const Plan<void()> unhandled{
       "Unhandled", {}, [&] {
