@@ -256,6 +256,23 @@ Designator first_allowed(const std::vector<Designator>& matches, const Designato
       {{"object-type", wanted.text("type")}, {"location", wanted.text("location")}});
 }
 
+/// Closes `container` with `arm`. A door that stopped part of the way (the arm could not
+/// follow its handle to the frame from where the robot stood) is grasped again from where the
+/// robot now stands, once: from there the rest is short (campaign 11: a fridge closed from
+/// below 0.3 closed 109 times in 109; from the open degree, 103 in 487).
+void close_fully(const std::string& container, const std::string& arm) {
+  Robot& r = robot();
+  RetryCounter regrasp(1);
+  double degree_before = r.world().opening_degree(container);
+  with_failure_handling([&] { close_container(container, arm); },
+                        on<ManipulationFailure>("partly-closed", [&](const PlanFailure&) {
+                          const double degree = r.world().opening_degree(container);
+                          if (degree > degree_before - 0.05) return Recovery::kEscalate;
+                          degree_before = degree;
+                          return regrasp.do_retry();
+                        }));
+}
+
 /// Goes to `container`'s handle and closes it with a free arm (left open if that fails).
 void close_at_its_handle(const std::string& container) {
   Robot& r = robot();
@@ -274,7 +291,7 @@ void close_at_its_handle(const std::string& container) {
                                       {"knowledge-base-pose", handle_stand_pose(c, handle, arm)}}),
                 handle[0], handle[1], "grasp", r.situation()),
             container);
-        close_container(container, arm);
+        close_fully(container, arm);
       },
       on<PlanFailure>("leave-open", [](const PlanFailure&) { return Recovery::kGiveUp; }));
 }
@@ -385,7 +402,7 @@ const Plan<Designator(const Designator&, const Designator&)> inspect_location{
                               on<NavigationFailure>("close-others", close_others));
         const std::string container = location.container;
         close_again =
-            on_abandon("close " + container, [container, arm] { close_container(container, arm); });
+            on_abandon("close " + container, [container, arm] { close_fully(container, arm); });
       }
       // Behind a door the shelves are hidden by the counter top or by the door itself from
       // where opening it ended: look from a pose for looking at the place. Beside a door on a
@@ -540,7 +557,7 @@ const Plan<void()> close_searched_containers{
         const std::string arm = free_arm();
         if (arm.empty()) break;
         with_failure_handling(
-            [&] { close_container(container, arm); },
+            [&] { close_fully(container, arm); },
             on<PlanFailure>("leave-open", [](const PlanFailure&) { return Recovery::kGiveUp; }));
       }
     }};

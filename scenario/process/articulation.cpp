@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "planner/mujoco_ptr.h"
 #include "planner/trajectory.h"
@@ -132,17 +133,32 @@ Outcome articulate(Embodiment& body, int arm, const ContainerJoint& c, double de
   mjData* d = body.data();
   const int j = planner::require_id(m, mjOBJ_JOINT, c.joint, "container joint");
   const int joint_qpos = m->jnt_qposadr[j];
+  // Objects lying in a drawer slide with it. The planning scene would keep them where they
+  // lie and run the drawer (and the hand at its handle) into them: they are left out of its
+  // checks, and afterwards believed where the drawer took them.
+  std::vector<std::string> riding;
+  if (c.type == ContainerJoint::Type::kPrismatic) riding = body.objects_resting_on(c.body);
+  std::optional<planner::PlanningScene::IgnoreScope> riding_ignored;
+  riding_ignored.emplace(body.scene().without_objects(riding));
+  auto finish = [&]() -> Outcome {
+    riding_ignored.reset();
+    for (const auto& object : riding) {
+      if (body.scene().is_registered(object))
+        body.scene().add_object(object, body.true_pose(object));
+    }
+    return body.finish(whole);
+  };
   auto fail = [&](Failure failure, MotionStatus motion, std::string detail) -> Outcome {
     whole.failure = failure;
     whole.motion = motion;
     whole.detail = std::move(detail);
-    return body.finish(whole);
+    return finish();
   };
   const double q0 = d->qpos[joint_qpos];
   const double q1 = joint_value(c, degree);
   if (std::abs(opening_degree(c, q0) - degree) <= options.degree_tolerance / 2) {
     whole.detail = fmt::format("already at degree {:.2f}", opening_degree(c, q0));
-    return body.finish(whole);
+    return finish();
   }
 
   // Grasp the handle: pre-grasp (approach-aware), linear approach, enclose (weld).
@@ -326,7 +342,7 @@ Outcome articulate(Embodiment& body, int arm, const ContainerJoint& c, double de
                             reached, degree));
   whole.detail = fmt::format("degree {:.2f} (base moved {:.2f} m)", reached,
                              std::hypot(base.x - base_start.x, base.y - base_start.y));
-  return body.finish(whole);
+  return finish();
 }
 
 }  // namespace autoexp::scenario

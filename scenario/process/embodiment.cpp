@@ -81,6 +81,27 @@ Pose Embodiment::true_pose(const std::string& body) {
   return planner::body_pose(data(), scene_.body_id(body));
 }
 
+std::vector<std::string> Embodiment::objects_resting_on(const std::string& body) {
+  const mjModel* m = model();
+  const mjData* d = data();
+  const int support = scene_.body_id(body);
+  std::vector<std::string> out;
+  for (int i = 0; i < d->ncon; ++i) {
+    const int b1 = m->geom_bodyid[d->contact[i].geom1];
+    const int b2 = m->geom_bodyid[d->contact[i].geom2];
+    for (const auto& [self, other] : {std::pair{b1, b2}, std::pair{b2, b1}}) {
+      const int root = m->body_rootid[other];
+      if (self != support || robot().is_robot_body(root) || m->body_jntnum[root] == 0 ||
+          m->jnt_type[m->body_jntadr[root]] != mjJNT_FREE)
+        continue;
+      const char* name = mj_id2name(m, mjOBJ_BODY, root);
+      if (!name || (scene_.is_registered(name) && scene_.attached_arm(name))) continue;
+      if (std::find(out.begin(), out.end(), name) == out.end()) out.emplace_back(name);
+    }
+  }
+  return out;
+}
+
 planner::Monitor Embodiment::transport_monitor() {
   return [this]() -> std::optional<std::string> {
     for (auto& h : held_)

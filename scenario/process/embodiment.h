@@ -159,6 +159,9 @@ class Embodiment {
   const std::string& held_object(int arm) const;
   /// World pose of a body (ground truth of the simulation).
   planner::Pose true_pose(const std::string& body);
+  /// Loose objects (free bodies, not held) that rest on body `body` in the simulation now:
+  /// what rides along when that drawer moves.
+  std::vector<std::string> objects_resting_on(const std::string& body);
   /// The arm planner (IK, free and linear motions) on the planning scene.
   planner::ArmPlanner& arm_planner() { return arm_planner_; }
   /// True when the robot could stand at `goal` as navigate would arrive there (empty arms

@@ -455,6 +455,60 @@ TEST_CASE("table setting: an absent object looked for once per place is looked f
   CHECK(test::count_contexts(data, "PerceivingObjects") == 4);
 }
 
+TEST_CASE("table setting: a drawer searched in vain is closed with the knife that lies in it",
+          "[plans][episode][drawer][riding]") {
+  // The knife rides in the drawer: the planning scene must not keep it where it lay, or the
+  // closing drawer (and the hand at its handle) runs into it.
+  test::TempDir dir("drawer-riding");
+  EpisodeOptions options =
+      one_object_episode(dir.path(), 5, "butter_knife", "ButterKnife", "drawer_sink_top",
+                         layout().region("drawer_sink_top").pos, "left");
+  Task bowl;
+  bowl.object = {"bowl", "Bowl"};
+  bowl.destination = cup_task().destination;
+  options.tasks = std::vector<Task>{bowl};
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  const recorder::EpisodeData data = load(result.episode_db);
+  const auto opened = contexts_of(data, "OpeningAContainer");
+  const auto closed = contexts_of(data, "ClosingAContainer");
+  REQUIRE(!opened.empty());
+  REQUIRE(*opened.front()->success);
+  REQUIRE(!closed.empty());
+  CHECK(*closed.front()->success);
+  CHECK(result.open_containers.empty());
+}
+
+TEST_CASE("table setting: a fridge door that stops short of closed is grasped again and closed",
+          "[plans][episode][fridge][partly-closed]") {
+  // Searched in vain for a bowl, the fridge is closed again. Following the door round its
+  // hinge the arm cannot take it the last part of the way from where it stands (base against
+  // the fridge); grasped again from there, the rest is short.
+  test::TempDir dir("fridge-close");
+  EpisodeOptions options = fridge_milk_episode(dir.path());
+  Task bowl;
+  bowl.object = {"bowl", "Bowl"};
+  bowl.destination = cup_task().destination;
+  options.tasks = std::vector<Task>{bowl};
+  options.context = {{"search-locations", {"fridge_bottom_shelf"}}};
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  const recorder::EpisodeData data = load(result.episode_db);
+  const auto closed = contexts_of(data, "ClosingAContainer");
+  REQUIRE(!closed.empty());
+  for (const auto* c : closed) {
+    const auto* degree = test::find_parameter(data, c->id, "opening-degree");
+    REQUIRE(degree);
+    UNSCOPED_INFO("close from " << std::get<double>(degree->value) << ": " << *c->success);
+  }
+  // Closed again at once (not left ajar until the table's clean-up).
+  REQUIRE(closed.size() == 2);
+  CHECK(*closed.back()->success);
+  CHECK(closed.back()->start_sim - *closed.front()->end_sim < 0.5);
+  CHECK(test::count_contexts(data, "CleaningUp") >= 1);
+  CHECK(result.open_containers.empty());
+}
+
 TEST_CASE("table setting: a blocked base pose is handled by another sample",
           "[plans][episode][blocked]") {
   test::TempDir dir("blocked");
