@@ -256,6 +256,12 @@ Designator first_allowed(const std::vector<Designator>& matches, const Designato
       {{"object-type", wanted.text("type")}, {"location", wanted.text("location")}});
 }
 
+/// A low handle (the bottom drawer's, 0.37 m) lies below the arm's reach from the working
+/// torso height: the torso goes down as for grasping an object there.
+void torso_for_handle(const Container& c) {
+  set_torso(robot().config().grasp_torso(c.handle_position[2]));
+}
+
 /// Closes `container` with `arm`. A door that stopped part of the way (the arm could not
 /// follow its handle to the frame from where the robot stood) is grasped again from where the
 /// robot now stands, once: from there the rest is short (campaign 11: a fridge closed from
@@ -264,6 +270,7 @@ void close_fully(const std::string& container, const std::string& arm) {
   Robot& r = robot();
   RetryCounter regrasp(1);
   double degree_before = r.world().opening_degree(container);
+  torso_for_handle(r.knowledge().container(container));
   with_failure_handling([&] { close_container(container, arm); },
                         on<ManipulationFailure>("partly-closed", [&](const PlanFailure&) {
                           const double degree = r.world().opening_degree(container);
@@ -271,6 +278,7 @@ void close_fully(const std::string& container, const std::string& arm) {
                           degree_before = degree;
                           return regrasp.do_retry();
                         }));
+  set_torso(r.config().torso_height);
 }
 
 /// Goes to `container`'s handle and closes it with a free arm (left open if that fails).
@@ -356,6 +364,7 @@ const Plan<Designator(const Designator&, const Designator&)> inspect_location{
         RetryCounter regrasp_door(1);
         double degree_before = r.world().opening_degree(container_name);
         auto open_it = [&] {
+          torso_for_handle(c);
           with_failure_handling(
               [&] {
                 open_container(container_name, arm,

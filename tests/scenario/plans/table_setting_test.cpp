@@ -509,6 +509,24 @@ TEST_CASE("table setting: a fridge door that stops short of closed is grasped ag
   CHECK(result.open_containers.empty());
 }
 
+TEST_CASE("table setting: the bottom drawer's low handle is reached with the torso down",
+          "[plans][episode][drawer][low-handle]") {
+  // Opened and searched: the cup is seen. (Picking it up from down there is still out of the
+  // arm's reach, and a knife lying flat in it is hidden from the camera by the drawer above.)
+  test::TempDir dir("low-drawer");
+  EpisodeOptions options = one_object_episode(dir.path(), 5, "cup", "Cup", "drawer_sink_bottom",
+                                              layout().region("drawer_sink_bottom").pos, "right");
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  const recorder::EpisodeData data = load(result.episode_db);
+  const auto opened = contexts_of(data, "OpeningAContainer");
+  REQUIRE(!opened.empty());
+  CHECK(*opened.front()->success);
+  const auto* inspect = test::find_context(data, "InspectingLocation");
+  REQUIRE(inspect);
+  CHECK(*inspect->success);
+}
+
 TEST_CASE("table setting: a blocked base pose is handled by another sample",
           "[plans][episode][blocked]") {
   test::TempDir dir("blocked");
