@@ -48,6 +48,14 @@ Task cup_task(const std::string& at = "sink_area") {
   return t;
 }
 
+// A bowl for Mary's seat: no test scene has one, so searching for it finds nothing.
+Task absent_bowl_task() {
+  Task bowl;
+  bowl.object = {"bowl", "Bowl"};
+  bowl.destination = cup_task().destination;
+  return bowl;
+}
+
 recorder::EpisodeData load(const std::filesystem::path& file) {
   sqlite3* raw = nullptr;
   REQUIRE(sqlite3_open_v2(file.string().c_str(), &raw, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK);
@@ -442,10 +450,7 @@ TEST_CASE("table setting: an absent object looked for once per place is looked f
   test::TempDir dir("absent-once");
   EpisodeOptions options = small_episode(dir.path(), 7);
   options.plan.search_retries = 0;
-  Task bowl;
-  bowl.object = {"bowl", "Bowl"};
-  bowl.destination = cup_task().destination;
-  options.tasks = std::vector<Task>{bowl};
+  options.tasks = std::vector<Task>{absent_bowl_task()};
   options.context = {{"search-locations", {"island_right", "sink_area"}}};
   const EpisodeResult result = run_episode(options);
   CHECK(result.outcome == "failed: ObjectNotFound");
@@ -463,10 +468,7 @@ TEST_CASE("table setting: a drawer searched in vain is closed with the knife tha
   EpisodeOptions options =
       one_object_episode(dir.path(), 5, "butter_knife", "ButterKnife", "drawer_sink_top",
                          layout().region("drawer_sink_top").pos, "left");
-  Task bowl;
-  bowl.object = {"bowl", "Bowl"};
-  bowl.destination = cup_task().destination;
-  options.tasks = std::vector<Task>{bowl};
+  options.tasks = std::vector<Task>{absent_bowl_task()};
   const EpisodeResult result = run_episode(options);
   INFO(result.tasks.dump());
   const recorder::EpisodeData data = load(result.episode_db);
@@ -486,10 +488,7 @@ TEST_CASE("table setting: a fridge door that stops short of closed is grasped ag
   // the fridge); grasped again from there, the rest is short.
   test::TempDir dir("fridge-close");
   EpisodeOptions options = fridge_milk_episode(dir.path());
-  Task bowl;
-  bowl.object = {"bowl", "Bowl"};
-  bowl.destination = cup_task().destination;
-  options.tasks = std::vector<Task>{bowl};
+  options.tasks = std::vector<Task>{absent_bowl_task()};
   options.context = {{"search-locations", {"fridge_bottom_shelf"}}};
   const EpisodeResult result = run_episode(options);
   INFO(result.tasks.dump());
