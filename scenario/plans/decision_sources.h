@@ -111,6 +111,8 @@ struct HeuristicConfig {
   double reach_min = 0.40;     ///< base poses nearer than this to the object are rejected
   double reach_max = 0.80;     ///< ... and farther than this (the arm's reach at counter height)
   double look_distance = 1.0;  ///< preferred distance when only looking at a place
+  /// Base centre to an open drawer's handle when looking into it from above (m).
+  double drawer_look_distance = 0.42;
   double look_sigma = 0.35;
   double look_min = 0.55, look_max = 1.5;
   int base_samples = 8;        ///< base poses a plan may try for one object

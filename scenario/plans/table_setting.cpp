@@ -270,7 +270,23 @@ void close_fully(const std::string& container, const std::string& arm) {
   Robot& r = robot();
   RetryCounter regrasp(1);
   double degree_before = r.world().opening_degree(container);
-  torso_for_handle(r.knowledge().container(container));
+  const Container& c = r.knowledge().container(container);
+  if (c.kind == Container::Kind::kPrismatic && r.world().is_open(container)) {
+    // Standing over the drawer (to look into it) the robot is too close to follow it in:
+    // back to the stand pose at its handle first.
+    const Vec3 handle = r.world().site_pose(c.handle_site).position;
+    const Vec3 base = r.world().base_pose();
+    if (std::hypot(base[0] - handle[0], base[1] - handle[1]) <
+        r.decisions().config().drawer_look_distance + 0.05) {
+      approach(
+          r.decisions().base_poses(
+              Designator::location({{"name", container},
+                                    {"knowledge-base-pose", handle_stand_pose(c, handle, arm)}}),
+              handle[0], handle[1], "grasp", r.situation()),
+          container);
+    }
+  }
+  torso_for_handle(c);
   with_failure_handling([&] { close_container(container, arm); },
                         on<ManipulationFailure>("partly-closed", [&](const PlanFailure&) {
                           const double degree = r.world().opening_degree(container);
@@ -326,7 +342,7 @@ const Plan<Designator(const Designator&, const Designator&)> inspect_location{
       Robot& r = robot();
       const std::string name = where.text("name");
       const Location& location = r.knowledge().location(name);
-      const Pose region = r.world().site_pose(location.site);
+      Pose region = r.world().site_pose(location.site);
       rtp("object-type", object.text("type"));
       rtp("location", name);
       rtp("location-prior", where.get<double>("prior").value_or(0.0));
@@ -412,6 +428,9 @@ const Plan<Designator(const Designator&, const Designator&)> inspect_location{
         const std::string container = location.container;
         close_again =
             on_abandon("close " + container, [container, arm] { close_fully(container, arm); });
+        // A drawer's inside came out with it: the robot looks where it is now, not under the
+        // counter top where it lay (campaign 13: 0.45 m off, knives in view at neither look).
+        region = r.world().site_pose(location.site);
       }
       // Behind a door the shelves are hidden by the counter top or by the door itself from
       // where opening it ended: look from a pose for looking at the place. Beside a door on a
@@ -437,6 +456,26 @@ const Plan<Designator(const Designator&, const Designator&)> inspect_location{
             on<PlanFailure>("look-from-here",
                             [](const PlanFailure&) { return Recovery::kGiveUp; }));
       };
+      // Over an open drawer: from farther back its front hides what lies flat close behind it
+      // (a knife 13 cm behind the front, 0.68 m away: not one ray reached it).
+      const Container* drawer =
+          location.is_container() ? &r.knowledge().container(location.container) : nullptr;
+      if (drawer && drawer->kind != Container::Kind::kPrismatic) drawer = nullptr;
+      auto step_over_drawer = [&] {
+        const Vec3 handle = r.world().site_pose(drawer->handle_site).position;
+        const Designator over =
+            where.with("knowledge-base-pose",
+                       handle_stand_pose(*drawer, handle, "left",
+                                         r.decisions().config().drawer_look_distance, 0.0));
+        with_failure_handling(
+            [&] {
+              approach(r.decisions().base_poses(over, region.position[0], region.position[1],
+                                                "look", r.situation()),
+                       name);
+            },
+            on<PlanFailure>("look-from-here",
+                            [](const PlanFailure&) { return Recovery::kGiveUp; }));
+      };
       if (closed && beside_door) step_in_front();
       look_towards({region.position[0], region.position[1], region.position[2] + 0.05}, name);
       RetryCounter look_again(r.config().search_retries);
@@ -447,8 +486,9 @@ const Plan<Designator(const Designator&, const Designator&)> inspect_location{
           },
           on<ObjectNotFound>("look-again", [&](const auto&) {
             if (look_again.do_retry() == Recovery::kEscalate) return Recovery::kEscalate;
-            if (behind_door) {
-              step_in_front();
+            if (behind_door || (drawer && r.world().is_open(drawer->name))) {
+              if (behind_door) step_in_front();
+              if (drawer) step_over_drawer();
               look_towards({region.position[0], region.position[1], region.position[2] + 0.05},
                            name);
             }

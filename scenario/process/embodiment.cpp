@@ -82,22 +82,36 @@ Pose Embodiment::true_pose(const std::string& body) {
 }
 
 std::vector<std::string> Embodiment::objects_resting_on(const std::string& body) {
+  // From poses, not contacts: the world freezes resting objects, so they touch nothing. An
+  // object lies on the body when its origin is inside the outline of the body's boxes (body
+  // frame) and at most 0.15 m above their top.
   const mjModel* m = model();
   const mjData* d = data();
   const int support = scene_.body_id(body);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
+  for (int g = m->body_geomadr[support]; g < m->body_geomadr[support] + m->body_geomnum[support];
+       ++g) {
+    if (m->geom_type[g] != mjGEOM_BOX) continue;
+    const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 1>> pos(m->geom_pos + 3 * g);
+    const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 1>> size(m->geom_size + 3 * g);
+    lo = lo.cwiseMin(pos - size);
+    hi = hi.cwiseMax(pos + size);
+  }
   std::vector<std::string> out;
-  for (int i = 0; i < d->ncon; ++i) {
-    const int b1 = m->geom_bodyid[d->contact[i].geom1];
-    const int b2 = m->geom_bodyid[d->contact[i].geom2];
-    for (const auto& [self, other] : {std::pair{b1, b2}, std::pair{b2, b1}}) {
-      const int root = m->body_rootid[other];
-      if (self != support || robot().is_robot_body(root) || m->body_jntnum[root] == 0 ||
-          m->jnt_type[m->body_jntadr[root]] != mjJNT_FREE)
-        continue;
-      const char* name = mj_id2name(m, mjOBJ_BODY, root);
-      if (!name || (scene_.is_registered(name) && scene_.attached_arm(name))) continue;
-      if (std::find(out.begin(), out.end(), name) == out.end()) out.emplace_back(name);
-    }
+  if (lo.x() > hi.x()) return out;
+  const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> rot(d->xmat + 9 * support);
+  const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 1>> origin(d->xpos + 3 * support);
+  for (int b = 1; b < m->nbody; ++b) {
+    if (m->body_rootid[b] != b || robot().is_robot_body(b) || m->body_jntnum[b] == 0 ||
+        m->jnt_type[m->body_jntadr[b]] != mjJNT_FREE)
+      continue;
+    const char* name = mj_id2name(m, mjOBJ_BODY, b);
+    if (!name || (scene_.is_registered(name) && scene_.attached_arm(name))) continue;
+    const Eigen::Vector3d local =
+        rot.transpose() * (Eigen::Map<const Eigen::Matrix<mjtNum, 3, 1>>(d->xpos + 3 * b) - origin);
+    if (local.x() >= lo.x() && local.x() <= hi.x() && local.y() >= lo.y() && local.y() <= hi.y() &&
+        local.z() >= lo.z() && local.z() <= hi.z() + 0.15)
+      out.emplace_back(name);
   }
   return out;
 }

@@ -159,7 +159,7 @@ class Embodiment {
   const std::string& held_object(int arm) const;
   /// World pose of a body (ground truth of the simulation).
   planner::Pose true_pose(const std::string& body);
-  /// Loose objects (free bodies, not held) that rest on body `body` in the simulation now:
+  /// Loose objects (free bodies, not held) that lie on or in body `body` now (by their poses):
   /// what rides along when that drawer moves.
   std::vector<std::string> objects_resting_on(const std::string& body);
   /// The arm planner (IK, free and linear motions) on the planning scene.

@@ -526,6 +526,54 @@ TEST_CASE("table setting: the bottom drawer's low handle is reached with the tor
   CHECK(*inspect->success);
 }
 
+TEST_CASE("table setting: a knife unseen in an open drawer is looked for from over it",
+          "[plans][episode][drawer][look-in]") {
+  // Lying flat close behind the drawer's front, a knife is hidden by the front from where the
+  // opening left the robot (campaign 13, episode 65: 0.68 m back, no ray reached it). Here it
+  // is hidden (its geoms out of the camera's ray groups) while the robot's centre is more than
+  // 0.45 m from the handle: the second look, from over the drawer, finds it.
+  test::TempDir dir("drawer-look");
+  EpisodeOptions options =
+      one_object_episode(dir.path(), 5, "butter_knife", "ButterKnife", "island_drawer_left",
+                         layout().region("island_drawer_left").pos, "left");
+  std::vector<std::pair<int, int>> geoms;  // (geom, its group)
+  double nearest = 1e9;
+  std::vector<std::pair<double, double>> track;
+  options.on_step = [&](World& world) {
+    mjModel* m = world.model();
+    if (geoms.empty()) {
+      const int body = world.object_body("butter_knife_0");
+      for (int g = 0; g < m->ngeom; ++g)
+        if (m->body_rootid[m->geom_bodyid[g]] == body) geoms.emplace_back(g, m->geom_group[g]);
+    }
+    const Vec3 base = world.base_pose();
+    const Vec3 handle = world.site_pose("island_drawer_left_handle_site").position;
+    const double d = std::hypot(base[0] - handle[0], base[1] - handle[1]);
+    if (world.is_open("island_drawer_left")) nearest = std::min(nearest, d);
+    track.emplace_back(world.time(), d);
+    for (const auto& [g, group] : geoms) m->geom_group[g] = d > 0.45 ? 5 : group;
+  };
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  INFO("nearest to the open drawer's handle: " << nearest);
+  const recorder::EpisodeData data = load(result.episode_db);
+  const auto looks = contexts_of(data, "PerceivingObjects");
+  std::ostringstream seen_from;
+  for (const auto* l : looks) {
+    double dl = 0;
+    for (const auto& [t, d] : track)
+      if (t <= l->start_sim) dl = d;
+    seen_from << l->start_sim << ": " << dl << (*l->success ? " seen; " : " unseen; ");
+  }
+  INFO(seen_from.str());
+  REQUIRE(looks.size() >= 2);
+  CHECK_FALSE(*looks[0]->success);
+  CHECK(*looks[1]->success);
+  const auto* inspect = test::find_context(data, "InspectingLocation");
+  REQUIRE(inspect);
+  CHECK(*inspect->success);
+}
+
 TEST_CASE("table setting: a blocked base pose is handled by another sample",
           "[plans][episode][blocked]") {
   test::TempDir dir("blocked");
