@@ -508,11 +508,13 @@ const Plan<Designator(const Designator&)> search_object{
         throw ObjectNotFound("no place to search for " + object.text("type"),
                              {{"object-type", object.text("type")}});
       }
-      // Places of the first round, with the looks there before it: the places looked into
-      // only once (a learned escalation skipped looking again, or no retries were allowed)
-      // are searched once more, in the same order, when the first round found nothing — the
-      // general way comes back when the learned one yields nothing (thesis 6.1.3: the search
-      // space is never closed for good). Batch 0 looks twice everywhere: no second round.
+      // Places of the first round, with the looks there before it. When the first round
+      // found nothing, a second one goes, in the same order, to the places looked into only
+      // once (a learned escalation skipped looking again, or no retries were allowed) and to
+      // those not looked into at all that were more than a guess (experience, knowledge, the
+      // task: a drawer whose opening failed, a place not reached — from elsewhere that may
+      // work). The general way comes back when the learned one yields nothing (thesis 6.1.3:
+      // the search space is never closed for good).
       const std::string type = object.text("type");
       std::vector<std::pair<ResidenceCandidate, int>> first_round;
       std::size_t second_round = 0;  // next place of the first round to reconsider
@@ -535,7 +537,8 @@ const Plan<Designator(const Designator&)> search_object{
             }
             while (second_round < first_round.size()) {
               const auto& [candidate, looks_before] = first_round[second_round++];
-              if (r.looks_for(type, candidate.location) - looks_before == 1) {
+              const int looks = r.looks_for(type, candidate.location) - looks_before;
+              if (looks == 1 || (looks == 0 && candidate.source != kFromHeuristic)) {
                 place = candidate;
                 return Recovery::kRetry;
               }

@@ -445,6 +445,50 @@ TEST_CASE("table setting: a place looked into once is searched again when the se
   CHECK(test::count_contexts(data, "PickingUpAnObject") >= 1);
 }
 
+TEST_CASE("table setting: a drawer that did not open is tried again when the search found nothing",
+          "[plans][episode][second-round][drawer]") {
+  // The drawer is held shut (its damping raised a thousandfold) until the robot, having
+  // failed to open it, has gone on to the sink: the second round comes back to it, opens it
+  // and finds the knife.
+  test::TempDir dir("second-round-drawer");
+  EpisodeOptions options =
+      one_object_episode(dir.path(), 5, "butter_knife", "ButterKnife", "island_drawer_left",
+                         layout().region("island_drawer_left").pos, "left");
+  options.context = {{"search-locations", {"island_drawer_left", "sink_area"}}};
+  bool was_near = false, released = false;
+  double damping = -1;
+  options.on_step = [&](World& world) {
+    if (released) return;
+    mjModel* m = world.model();
+    const int dof = m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, "island_drawer_left_joint")];
+    if (damping < 0) {
+      damping = m->dof_damping[dof];
+      m->dof_damping[dof] = 1000 * damping;
+    }
+    const Vec3 base = world.base_pose();
+    const Vec3 handle = world.site_pose("island_drawer_left_handle_site").position;
+    const double d = std::hypot(base[0] - handle[0], base[1] - handle[1]);
+    was_near = was_near || d < 1.0;
+    released = was_near && d > 2.0;
+    if (released) m->dof_damping[dof] = damping;
+  };
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  CHECK(released);
+  const recorder::EpisodeData data = load(result.episode_db);
+  std::vector<std::string> inspected;
+  for (const auto* c : contexts_of(data, "InspectingLocation")) {
+    const auto* where = test::find_parameter(data, c->id, "location");
+    REQUIRE(where);
+    inspected.push_back(std::get<std::string>(where->value) + (*c->success ? "+" : "-"));
+  }
+  // (What the fetch makes of the knife then is not this test's.)
+  REQUIRE(inspected.size() >= 3);
+  inspected.resize(3);
+  CHECK(inspected ==
+        std::vector<std::string>{"island_drawer_left-", "sink_area-", "island_drawer_left+"});
+}
+
 TEST_CASE("table setting: an absent object looked for once per place is looked for twice",
           "[plans][episode][absent][second-round]") {
   test::TempDir dir("absent-once");
