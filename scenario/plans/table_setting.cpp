@@ -441,20 +441,23 @@ const Plan<Designator(const Designator&, const Designator&)> inspect_location{
       if (door && door->kind != Container::Kind::kRevolute) door = nullptr;
       const bool behind_door = door != nullptr;
       const bool beside_door = door && std::abs(door->axis[2]) > 0.5;
-      auto step_in_front = [&] {
-        const Designator look_in =
-            beside_door ? where.with("knowledge-base-pose",
-                                     look_in_pose(*door, region.position,
-                                                  r.decisions().config().look_distance))
-                        : where;
+      // Goes to a pose for looking at the place (`at`: the place, or it with a pose of the
+      // knowledge layer); where none is reached the robot looks from where it stands.
+      auto look_from = [&](const Designator& at) {
         with_failure_handling(
             [&] {
-              approach(r.decisions().base_poses(look_in, region.position[0], region.position[1],
-                                                "look", r.situation()),
+              approach(r.decisions().base_poses(at, region.position[0], region.position[1], "look",
+                                                r.situation()),
                        name);
             },
             on<PlanFailure>("look-from-here",
                             [](const PlanFailure&) { return Recovery::kGiveUp; }));
+      };
+      auto step_in_front = [&] {
+        look_from(beside_door ? where.with("knowledge-base-pose",
+                                           look_in_pose(*door, region.position,
+                                                        r.decisions().config().look_distance))
+                              : where);
       };
       // Over an open drawer: from farther back its front hides what lies flat close behind it
       // (a knife 13 cm behind the front, 0.68 m away: not one ray reached it).
@@ -463,18 +466,9 @@ const Plan<Designator(const Designator&, const Designator&)> inspect_location{
       if (drawer && drawer->kind != Container::Kind::kPrismatic) drawer = nullptr;
       auto step_over_drawer = [&] {
         const Vec3 handle = r.world().site_pose(drawer->handle_site).position;
-        const Designator over =
-            where.with("knowledge-base-pose",
-                       handle_stand_pose(*drawer, handle, "left",
-                                         r.decisions().config().drawer_look_distance, 0.0));
-        with_failure_handling(
-            [&] {
-              approach(r.decisions().base_poses(over, region.position[0], region.position[1],
-                                                "look", r.situation()),
-                       name);
-            },
-            on<PlanFailure>("look-from-here",
-                            [](const PlanFailure&) { return Recovery::kGiveUp; }));
+        look_from(where.with("knowledge-base-pose",
+                             handle_stand_pose(*drawer, handle, "left",
+                                               r.decisions().config().drawer_look_distance, 0.0)));
       };
       if (closed && beside_door) step_in_front();
       look_towards({region.position[0], region.position[1], region.position[2] + 0.05}, name);
