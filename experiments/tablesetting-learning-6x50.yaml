@@ -1,7 +1,7 @@
 # The experience loop's campaign at half the size of experiments/tablesetting-learning.yaml
-# (~1 h 15 min on 2 cores here): 6 batches of 50 episodes, half of every later batch re-running
+# (~35 min on 2 cores here): 6 batches of 50 episodes, half of every later batch re-running
 # batch-0 seeds and variances (control episodes). Batch 5 is then compared with batch 0 on 25
-# matched tasks, as many as the 6 x 100 campaign's quarter share gives, in half its time.
+# matched tasks, half of the 6 x 100 campaign's 50, in half its time.
 #   autoexp run experiments/tablesetting-learning-6x50.yaml
 #   autoexp learning-curve --archive runs/tablesetting-learning-6x50/archive.db
 meta-information:

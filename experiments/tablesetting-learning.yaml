@@ -3,8 +3,9 @@
 # Batch 0 runs on the heuristic priors; after every batch `autoexp learn` builds a model
 # version from all earlier batches (residence priors, J48/REPTree expectation models, MMVG
 # base-pose costmaps, failure strategies, prototypical experience) and the next batch's
-# workers get it as AUTOEXP_MODELS. A quarter of every later batch re-runs batch-0 seeds and
-# variances (control episodes), so batches are compared on matched tasks:
+# workers get it as AUTOEXP_MODELS. Half of every later batch re-runs batch-0 seeds and
+# variances (control episodes), so batches are compared on 50 matched tasks (~1 h 10 min alone
+# on 2 cores here; the 6 x 50 file gives 25 in half the time):
 #   autoexp run experiments/tablesetting-learning.yaml
 #   autoexp status --archive runs/tablesetting-learning/archive.db
 #   autoexp report --archive runs/tablesetting-learning/archive.db --out report.html
@@ -52,5 +53,5 @@ campaign:
   seed: 20261214
   learning:
     batch-episodes: 100
-    control-share: 0.25
+    control-share: 0.5
     timeout: 1800

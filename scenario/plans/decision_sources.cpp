@@ -185,6 +185,20 @@ BasePoseCandidate DecisionSources::at_relative(double x, double y, double distan
   return c;
 }
 
+namespace {
+
+constexpr double kBaseStepBack = 0.04;  ///< steps of a learned base pose backing off (m)
+
+// Whether `c` is within a few centimetres and degrees of one of `poses`: trying it after
+// them would repeat a try.
+bool near_any(const BasePoseCandidate& c, const std::vector<BasePoseCandidate>& poses) {
+  return std::any_of(poses.begin(), poses.end(), [&c](const BasePoseCandidate& p) {
+    return std::hypot(p.x - c.x, p.y - c.y) < 0.04 && std::abs(wrap(p.yaw - c.yaw)) < 0.1;
+  });
+}
+
+}  // namespace
+
 Lazy<BasePoseCandidate> DecisionSources::base_poses(const Designator& target, double x, double y,
                                                     const std::string& purpose,
                                                     const Situation& situation) {
@@ -207,11 +221,27 @@ Lazy<BasePoseCandidate> DecisionSources::base_poses(const Designator& target, do
   if (target.has("location") && !(at.is_object() && at.contains("location"))) {
     at["location"] = target.text("location");
   }
+  // A learned pose is relative to the object: where this one lies farther back than those
+  // it was learned from (the back of a fridge shelf), it may put the base into the furniture.
+  // Such a pose steps back along its learned direction, within reach, until it is free (after
+  // the learned poses that are free as they are; one of each place).
+  std::vector<BasePoseCandidate> stepped_back;
+  const double farthest = purpose == "look" ? config_.look_max : config_.reach_max;
   for (const auto& e : experience_->base_poses(type, purpose, at, *rng_, config_.base_samples)) {
     const BasePoseCandidate c =
         at_relative(x, y, e.distance, e.angle, e.yaw_offset, kFromExperience);
-    if (!base_check_ || base_check_(c)) fixed.push_back(c);
+    if (!base_check_ || base_check_(c)) {
+      fixed.push_back(c);
+      continue;
+    }
+    for (double d = e.distance + kBaseStepBack; d <= farthest + 1e-9; d += kBaseStepBack) {
+      const BasePoseCandidate back = at_relative(x, y, d, e.angle, e.yaw_offset, kFromExperience);
+      if (!base_check_(back)) continue;
+      if (!near_any(back, fixed) && !near_any(back, stepped_back)) stepped_back.push_back(back);
+      break;
+    }
   }
+  fixed.insert(fixed.end(), stepped_back.begin(), stepped_back.end());
   from_pose(target.properties().value("knowledge-base-pose", nlohmann::json()), kFromKnowledge);
   // The heuristic: a Gaussian around the point, rejected outside the reach ring.
   const bool look = purpose == "look";

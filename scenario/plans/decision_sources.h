@@ -172,9 +172,10 @@ class DecisionSources {
 
   /// Base poses to act on something at world point (x, y): the designator's "base-pose"
   /// (task: {x, y, yaw}), the "base-pose" constraint (context), learned relative poses
-  /// (experience), the designator's "knowledge-base-pose" (knowledge), then the heuristic Gaussian
-  /// around the point (rejected outside the reach ring and inside the static map's furniture), each
-  /// facing the point. `purpose` is "grasp", "place" or "look".
+  /// (experience; one that fails the base check steps back along its direction, within the
+  /// reach ring, until it passes), the designator's "knowledge-base-pose" (knowledge), then the
+  /// heuristic Gaussian around the point (rejected outside the reach ring and inside the static
+  /// map's furniture), each facing the point. `purpose` is "grasp", "place" or "look".
   Lazy<BasePoseCandidate> base_poses(const Designator& target, double x, double y,
                                      const std::string& purpose, const Situation& situation);
 

@@ -119,6 +119,42 @@ TEST_CASE("a fetch's base poses come from the costmap of the object's location")
   for (double a : cupboard) CHECK(std::abs(a) < 1.3);
 }
 
+TEST_CASE("a learned base pose in the furniture steps back along its direction", "[step-back]") {
+  // The object lies farther back than those the costmap was learned from (the back of a
+  // fridge shelf): every pose nearer than 0.78 m puts the base into the furniture.
+  const auto models = LearnedExperience::load(learned().models);
+  const autoexp::scenario::KnowledgeBase kb =
+      autoexp::scenario::KnowledgeBase::load(autoexp::scenario::KnowledgeBase::default_dir());
+  autoexp::Rng rng(7);
+  DecisionSources decisions(kb, *models, rng);
+  decisions.set_base_check([](const BasePoseCandidate& c) { return std::hypot(c.x, c.y) >= 0.78; });
+  Lazy<BasePoseCandidate> poses = decisions.base_poses(
+      Designator::object({{"type", "cup"}, {"location", "counter"}}), 0.0, 0.0, "grasp", {});
+  std::vector<BasePoseCandidate> learned_poses;
+  while (poses.has_solutions()) {
+    const BasePoseCandidate c = poses.next_solution();
+    if (c.source == kFromExperience) learned_poses.push_back(c);
+  }
+  const auto stepped_back =
+      std::count_if(learned_poses.begin(), learned_poses.end(), [&](const BasePoseCandidate& c) {
+        return c.distance <= decisions.config().reach_max + 1e-9;
+      });
+  CHECK(stepped_back >= 2);  // (the costmap's samples beyond reach stay as they are)
+  for (const auto& c : learned_poses) {
+    CHECK(c.distance >= 0.78);
+    CHECK(std::abs(c.angle + M_PI / 2) < 1.3);  // still the counter's learned direction
+  }
+  // No two alike: a pose that failed is not tried again.
+  for (std::size_t i = 0; i < learned_poses.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      CHECK(std::hypot(learned_poses[i].x - learned_poses[j].x,
+                       learned_poses[i].y - learned_poses[j].y) +
+                std::abs(learned_poses[i].yaw - learned_poses[j].yaw) >
+            0.03);
+    }
+  }
+}
+
 TEST_CASE("learned base poses are the costmap's samples predicted to succeed most") {
   static const LearnedWithDistances learned_distances;
   LearnedExperienceConfig config;
