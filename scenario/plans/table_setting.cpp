@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "recorder/value.h"
 #include "scenario/plans/failure_handling.h"
@@ -646,7 +647,8 @@ const Plan<Designator(const Designator&)> fetch_object{
           bases = r.decisions().base_poses(found, at[0], at[1], "grasp", r.situation());
       }
       if (!bases.has_solutions()) {
-        throw SolutionsExhausted("no base pose for " + name, {{"object-type", type}});
+        throw SolutionsExhausted("no base pose for " + name,
+                                 {{"object", name}, {"object-type", type}});
       }
       BasePoseCandidate base = bases.next_solution();
       auto next_base = [&](const PlanFailure&) {
@@ -670,7 +672,7 @@ const Plan<Designator(const Designator&)> fetch_object{
                 type, r.arms(), r.situation());
             if (!grasps.has_solutions()) {
               throw ManipulationPoseUnreachable("no valid arm and grasp for " + name,
-                                                {{"object-type", type}});
+                                                {{"object", name}, {"object-type", type}});
             }
             GraspCandidate grasp = grasps.next_solution();
             RetryCounter same_grasp(r.config().grasp_retries);
@@ -956,23 +958,45 @@ const Plan<Designator(const Designator&, const Designator&)> fetch_and_place{
       on_abandon("set down held objects", [table] { set_down_everything(table); });
       std::vector<std::string> excluded;
       RetryCounter other_instance(1);
+      RetryCounter same_instance(1);
+      std::optional<Designator> again;  // the instance to fetch once more, where it was seen
+      bool fetched = false;
+      auto another_instance = [&](const PlanFailure& f) {
+        const std::string name = f.details().value("object", std::string());
+        if (!name.empty()) excluded.push_back(name);
+        set_down_everything(table);
+        return other_instance.do_retry();
+      };
       Designator placed = with_failure_handling(
           [&] {
-            const Designator wanted = object.with("exclude", excluded);
+            const Designator wanted = again ? *again : object.with("exclude", excluded);
+            again.reset();
+            fetched = false;
             Designator held = fetch_object(wanted);
+            fetched = true;
             held = transport_object(held, destination);
             place_object(held, destination);
             return held;
           },
           on<ObjectNotFound>("escalate", [](const auto&) { return Recovery::kEscalate; }),
-          on<PlanFailure>("other-instance", [&](const PlanFailure& f) {
-            const std::string name = f.details().value("object", std::string());
-            if (!name.empty()) excluded.push_back(name);
-            set_down_everything(table);
-            return other_instance.do_retry();
-          }));
+          // Picking up the instance found failed from every stand and with every grasp
+          // tried: once more (new samples), going straight to where it was seen, before
+          // another instance is searched for — often there is none, and the search that
+          // excludes this one then ends the task.
+          on<PlanFailure>("same-instance-again",
+                          [&](const PlanFailure& f) {
+                            const std::string name = f.details().value("object", std::string());
+                            const std::optional<Designator> seen =
+                                name.empty() ? std::nullopt : r.belief(name);
+                            if (fetched || !seen || same_instance.remaining() == 0) {
+                              return another_instance(f);
+                            }
+                            set_down_everything(table);
+                            again = *seen;
+                            return same_instance.do_retry();
+                          }),
+          on<PlanFailure>("other-instance", another_instance));
       object.equate(placed);
-      (void)r;
       return placed;
     }};
 

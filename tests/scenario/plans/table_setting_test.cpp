@@ -400,6 +400,40 @@ TEST_CASE("table setting: an absent object gives object-not-found, escalated and
   CHECK(*test::find_context(data, "SettingATable")->success);
 }
 
+TEST_CASE(
+    "table setting: a cup not picked up is fetched once more where it was seen, then others "
+    "are searched for",
+    "[plans][episode][same-instance]") {
+  test::TempDir dir("same-instance");
+  EpisodeOptions options = small_episode(dir.path(), 3);
+  // No arm may grasp (a context constraint): every pick-up fails, quickly.
+  options.context = {{"search-locations", {"sink_area"}}, {"valid-arms", {"none"}}};
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  CHECK(result.tasks_placed == 0);
+  const recorder::EpisodeData data = load(result.episode_db);
+  auto searched_in = [&](const recorder::ContextRecord& fetch) {
+    for (const auto& c : data.contexts) {
+      if (c.task_type == "FindingObjects" && c.parent_id == fetch.id) return true;
+    }
+    return false;
+  };
+  std::vector<const recorder::ContextRecord*> fetches;
+  for (const auto& c : data.contexts) {
+    if (c.task_type == "FetchingAnObject") fetches.push_back(&c);
+  }
+  REQUIRE(fetches.size() == 3);
+  CHECK(searched_in(*fetches[0]));        // found by the search,
+  CHECK_FALSE(searched_in(*fetches[1]));  // fetched once more where it was seen,
+  CHECK(searched_in(*fetches[2]));        // then another cup looked for: none
+  bool only_excluded = false;
+  for (const auto& f : data.failures) {
+    only_excluded = only_excluded || f.message.find("only excluded instances of cup") == 0;
+  }
+  CHECK(only_excluded);
+  for (const auto* f : fetches) CHECK_FALSE(*f->success);
+}
+
 TEST_CASE("table setting: a place looked into once is searched again when the search found nothing",
           "[plans][episode][second-round]") {
   // One look per place (as when learning escalated looking again), and the cup on the sink
