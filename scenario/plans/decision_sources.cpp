@@ -316,6 +316,44 @@ Lazy<GraspCandidate> DecisionSources::grasps(const Designator& action,
   return Lazy<GraspCandidate>::from(std::move(valid));
 }
 
+namespace {
+
+// The points of a grid with spacing `step` over the box x_range x y_range, coarse to fine
+// (those of the 8-step lattice first, then of the 4-, 2- and 1-step ones), each lattice's
+// nearest the box's centre first: successive points lie apart where there is room, so that a
+// spot that failed is not followed by its neighbour.
+std::vector<PlacementCandidate> grid_over(const Interval& x_range, const Interval& y_range,
+                                          double step) {
+  struct Point {
+    int coarseness;
+    double centre_distance;
+    PlacementCandidate candidate;
+  };
+  std::vector<Point> points;
+  const double cx = 0.5 * (x_range.first + x_range.second);
+  const double cy = 0.5 * (y_range.first + y_range.second);
+  const int nx = static_cast<int>(std::floor((x_range.second - x_range.first) / step + 1e-9));
+  const int ny = static_cast<int>(std::floor((y_range.second - y_range.first) / step + 1e-9));
+  for (int i = 0; i <= nx; ++i) {
+    for (int j = 0; j <= ny; ++j) {
+      int coarseness = 8;
+      while (i % coarseness != 0 || j % coarseness != 0) coarseness /= 2;
+      const double x = x_range.first + i * step, y = y_range.first + j * step;
+      points.push_back({coarseness, std::hypot(x - cx, y - cy), {x, y, 0.0, kFromHeuristic}});
+    }
+  }
+  std::stable_sort(points.begin(), points.end(), [](const Point& a, const Point& b) {
+    if (a.coarseness != b.coarseness) return a.coarseness > b.coarseness;
+    return a.centre_distance < b.centre_distance;
+  });
+  std::vector<PlacementCandidate> out;
+  out.reserve(points.size());
+  for (const auto& p : points) out.push_back(p.candidate);
+  return out;
+}
+
+}  // namespace
+
 Lazy<PlacementCandidate> DecisionSources::placements(const Designator& destination,
                                                      const std::string& object_type,
                                                      const Interval& x_range,
@@ -336,8 +374,20 @@ Lazy<PlacementCandidate> DecisionSources::placements(const Designator& destinati
       experience_->rank_placements(object_type, drawn, situation);
   for (auto& r : ranked) r.source = kFromExperience;
   if (!ranked.empty()) drawn = std::move(ranked);
+  // When none of the draws will do (a region mostly covered by clutter and what was placed
+  // before), every point of a grid over the region, nearest its centre first: the room the
+  // draws missed. Built only when asked for.
+  const double step = config_.placement_grid_step;
+  auto grid = std::make_shared<std::vector<PlacementCandidate>>();
+  auto next = std::make_shared<std::size_t>(0);
+  Lazy<PlacementCandidate> grid_points([=]() -> std::optional<PlacementCandidate> {
+    if (*next == 0 && grid->empty()) *grid = grid_over(x_range, y_range, step);
+    if (*next >= grid->size()) return std::nullopt;
+    return (*grid)[(*next)++];
+  });
   return Lazy<PlacementCandidate>::from(std::move(fixed))
-      .then(Lazy<PlacementCandidate>::from(std::move(drawn)));
+      .then(Lazy<PlacementCandidate>::from(std::move(drawn)))
+      .then(grid_points);
 }
 
 bool DecisionSources::leave_out_step(const std::string& task_type,

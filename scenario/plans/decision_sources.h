@@ -115,8 +115,9 @@ struct HeuristicConfig {
   double drawer_look_distance = 0.42;
   double look_sigma = 0.35;
   double look_min = 0.55, look_max = 1.5;
-  int base_samples = 8;        ///< base poses a plan may try for one object
-  int placement_samples = 24;  ///< placements drawn uniformly from the destination region
+  int base_samples = 8;               ///< base poses a plan may try for one object
+  int placement_samples = 24;         ///< placements drawn uniformly from the destination region
+  double placement_grid_step = 0.01;  ///< spacing of the grid tried after the draws (m)
 };
 
 /// Where to stand to operate a container's handle with `arm` (the semantic map's knowledge
@@ -189,7 +190,9 @@ class DecisionSources {
 
   /// Placements inside a destination region box (seat frame intervals): the designator's
   /// "placement" (task: {x, y, yaw}), the expectation model's order (experience), otherwise
-  /// uniform random points of the region (knowledge gives the region, chance the point).
+  /// uniform random points of the region (knowledge gives the region, chance the point); then
+  /// every point of a grid over the region, nearest its centre first (the room the draws
+  /// missed where the region is mostly covered).
   Lazy<PlacementCandidate> placements(const Designator& destination, const std::string& object_type,
                                       const Interval& x_range, const Interval& y_range,
                                       const Situation& situation);
