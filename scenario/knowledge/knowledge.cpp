@@ -99,6 +99,11 @@ std::pair<Interval, Interval> KnowledgeBase::seat_region_box(
   return {bx, by};
 }
 
+bool can_be_stood_upon(const ObjectType& type) {
+  constexpr double kThinnest = 0.015;  // m: a newspaper (1.2 cm), not a plate (2.5 cm)
+  return type.shape == "flat" && type.category != "tableware" && type.dimensions[2] <= kThinnest;
+}
+
 const ObjectType& KnowledgeBase::object_type(const std::string& name) const {
   return find_or_throw(types_, name, "object type");
 }

@@ -75,6 +75,11 @@ struct ObjectType {
   std::vector<Grasp> grasps;
 };
 
+/// True for a thin flat thing lying on a surface (a newspaper): it takes no room there, what
+/// is put down on it stands on it. Tableware is never stood upon (a plate is flat, but not
+/// for that).
+bool can_be_stood_upon(const ObjectType& type);
+
 /// How a container opens (furniture.yaml `containers`).
 struct Container {
   enum class Kind { kPrismatic, kRevolute };

@@ -24,4 +24,9 @@ Footprint footprint_of(const KnowledgeBase& kb, const std::string& type, double 
 /// True when the footprints overlap or come closer than `margin` (m).
 bool too_close(Footprint a, Footprint b, double margin);
 
+/// True when `object` put down on `support` stands wholly on it (its footprint inside the
+/// support's). Hanging over an edge, it tilts a little and creeps off under MuJoCo's soft
+/// contacts (a plate on a newspaper slid 12 cm in 1000 s).
+bool stands_on(const Footprint& object, const Footprint& support);
+
 }  // namespace autoexp::scenario::plans

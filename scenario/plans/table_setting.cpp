@@ -838,18 +838,25 @@ const Plan<void(const Designator&, const Designator&)> place_object{
           on<ObjectNotFound>("empty", [](const auto&) { return Recovery::kGiveUp; }));
       const double clearance = r.config().placement_clearance;
       const Pose in_hand = r.world().object_pose(name);
-      // Would the object, put down at `w` with yaw `yaw`, keep clear of what is there?
-      auto clear_at = [&](const Vec3& w, double yaw) {
+      // The height the object, put down at `w` with yaw `yaw`, would stand at when it keeps
+      // clear of what is there: the surface's, or the top of a newspaper it stands on
+      // (a tenth of the seats have one lying there). None when the spot is not free.
+      auto stand_height = [&](const Vec3& w, double yaw) -> std::optional<double> {
         const Footprint mine = footprint_of(r.knowledge(), type, w[0], w[1], yaw);
+        double height = w[2];
         for (const auto& o : occupied) {
           if (o.text("name") == name) continue;
           const Vec3 p = position_of(o);
           const Footprint theirs = footprint_of(r.knowledge(), o.text("type"), p[0], p[1],
                                                 o.at("pose").value("yaw", 0.0));
-          if (too_close(mine, theirs, clearance)) return false;
+          if (!too_close(mine, theirs, clearance)) continue;
+          const ObjectType& kind = r.knowledge().object_type(o.text("type"));
+          if (!can_be_stood_upon(kind) || !stands_on(mine, theirs)) return {};
+          height = std::max(height, p[2] + kind.dimensions[2]);
         }
-        return true;
+        return height;
       };
+      auto clear_at = [&](const Vec3& w, double yaw) { return stand_height(w, yaw).has_value(); };
       // Setting an object down out of the way (a clean-up) takes any free spot within reach,
       // seat areas included.
       const bool within_reach = destination.get<bool>("within-reach").value_or(false);
@@ -907,13 +914,13 @@ const Plan<void(const Designator&, const Designator&)> place_object{
                   }
                   const double object_yaw = wrap(yaw_of(in_hand) + turns.at(turn));
                   rtp("placement-yaw", wrap(object_yaw - f.yaw));
-                  put_down_object(arm,
-                                  Designator::location({{"name", f.table_location},
-                                                        {"object-pose",
-                                                         {{"x", w[0]},
-                                                          {"y", w[1]},
-                                                          {"z", w[2] + r.config().placement_lift},
-                                                          {"yaw", object_yaw}}}}));
+                  const double z = stand_height(w, object_yaw).value_or(w[2]);
+                  put_down_object(arm, Designator::location({{"name", f.table_location},
+                                                             {"object-pose",
+                                                              {{"x", w[0]},
+                                                               {"y", w[1]},
+                                                               {"z", z + r.config().placement_lift},
+                                                               {"yaw", object_yaw}}}}));
                 },
                 on<ManipulationPoseUnreachable>("turn-object", [&](const PlanFailure&) {
                   if (holding_arm(name).empty() || ++turn >= turns.size()) {

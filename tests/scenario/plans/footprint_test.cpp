@@ -40,3 +40,20 @@ TEST_CASE("footprint: round objects keep their disc whatever their yaw", "[plans
   CHECK(too_close(a, footprint_of(kb(), "bowl", 0.15, 0, 1.0), 0.01));
   CHECK(too_close(a, footprint_of(kb(), "bowl", 0.1, 0.1, 0.0), 0.0));
 }
+
+TEST_CASE("footprint: what is put down on a newspaper stands wholly on it", "[plans][footprint]") {
+  CHECK(can_be_stood_upon(kb().object_type("newspaper")));
+  CHECK_FALSE(can_be_stood_upon(kb().object_type("plate")));  // flat, but tableware
+  CHECK_FALSE(can_be_stood_upon(kb().object_type("vase")));
+  // The newspaper (0.3 x 0.22 m) turned a quarter: 0.22 along x, 0.3 along y.
+  const Footprint paper = footprint_of(kb(), "newspaper", 0, 0, M_PI / 2);
+  // A cup (radius 0.04): its disc inside, or over an edge.
+  CHECK(stands_on(footprint_of(kb(), "cup", 0.06, 0.10, 0.0), paper));
+  CHECK_FALSE(stands_on(footprint_of(kb(), "cup", 0.08, 0.0, 0.0), paper));
+  CHECK_FALSE(stands_on(footprint_of(kb(), "cup", 0.0, 0.12, 0.0), paper));
+  // A plate (0.24 m across) never fits on it; a knife (0.19 m) along either side does.
+  CHECK_FALSE(stands_on(footprint_of(kb(), "plate", 0.0, 0.0, 0.0), paper));
+  CHECK(stands_on(footprint_of(kb(), "butter_knife", 0.0, 0.0, 0.0), paper));
+  CHECK(stands_on(footprint_of(kb(), "butter_knife", 0.0, 0.0, M_PI / 2), paper));
+  CHECK_FALSE(stands_on(footprint_of(kb(), "butter_knife", 0.05, 0.0, 0.0), paper));
+}

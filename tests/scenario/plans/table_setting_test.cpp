@@ -883,13 +883,13 @@ TEST_CASE("table setting: the cup the task names is the one picked up, not its n
 
 TEST_CASE("table setting: a cup that cannot go to its seat is set down on the table, not dropped",
           "[plans][episode][set-down]") {
-  // A newspaper covers the cup's region at seat 0 (right of and behind the plate):
+  // A vase stands in the cup's region at seat 0 (right of and behind the plate):
   // NoPlacementPose. The fetch-and-place gives up on this cup, and the robot sets it down
   // free on the table instead of opening its hand where it stands.
   test::TempDir dir("set-down");
   EpisodeOptions options = small_episode(dir.path(), 3);
   options.scene->objects.push_back(
-      {"newspaper_0", "newspaper", "meal_table", {1.435, -1.65, 0.7405}, 0.0, false, "clutter"});
+      {"vase_0", "vase", "meal_table", {1.435, -1.65, 0.7405}, 0.0, false, "clutter"});
   options.context = {{"search-locations", {"sink_area"}}};
   double lowest = 10;
   bool lifted = false;
@@ -909,6 +909,35 @@ TEST_CASE("table setting: a cup that cannot go to its seat is set down on the ta
   // On the table top (0.74 m), never on the floor; standing.
   CHECK(lowest > 0.7);
   CHECK(result.tasks.at(0).at("placed") == false);
+}
+
+TEST_CASE("table setting: a cup whose region a newspaper covers is put down on the newspaper",
+          "[plans][episode][stand-on]") {
+  // The newspaper (1.2 cm thin) lies over the whole of the cup's region at seat 0: it takes
+  // no room, the cup stands on it. (Before, the seat counted as full: NoPlacementPose for a
+  // tenth of all tasks, and the cup was set down elsewhere.)
+  test::TempDir dir("stand-on");
+  EpisodeOptions options = small_episode(dir.path(), 3);
+  options.scene->objects.push_back(
+      {"newspaper_0", "newspaper", "meal_table", {1.44, -1.65, 0.7405}, 0.0, false, "clutter"});
+  options.context = {{"search-locations", {"sink_area"}}};
+  double newspaper_top = 0;
+  std::optional<Vec3> cup_at;  // where the cup is at the last step
+  options.on_step = [&](World& world) {
+    newspaper_top = world.object_pose("newspaper_0").position[2] + 0.012;
+    cup_at = world.object_pose("cup_0").position;
+  };
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  const recorder::EpisodeData data = load(result.episode_db);
+  for (const auto& f : data.failures) CHECK(f.failure_class != "NoPlacementPose");
+  CHECK(result.tasks.at(0).at("placed") == true);
+  CHECK(result.tasks.at(0).at("in-region") == true);
+  // On the newspaper, not pressed into it or beside it.
+  REQUIRE(cup_at);
+  CHECK((*cup_at)[2] > newspaper_top - 0.003);
+  CHECK(std::abs((*cup_at)[0] - 1.44) < 0.15);
+  CHECK(std::abs((*cup_at)[1] + 1.65) < 0.11);
 }
 
 TEST_CASE("table setting: a spot on the table out of reach from any floor gives way to the next",
