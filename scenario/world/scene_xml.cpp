@@ -81,17 +81,7 @@ void append_object(pugi::xml_node worldbody, const KnowledgeBase& kb, const Obje
   body.append_attribute("pos") = nums_of(o.position).c_str();
   body.append_attribute("quat") =
       nums({std::cos(o.yaw / 2), 0.0, 0.0, std::sin(o.yaw / 2)}).c_str();
-  if (autoexp::scenario::can_be_stood_upon(t)) {
-    // Between the table and what stands on it, a free body creeps under MuJoCo's soft
-    // contacts (a plate on a newspaper slid 12 cm in 1000 s); dry friction in its joint
-    // holds it where it lies, while a push of the arm still moves it.
-    pugi::xml_node joint = body.append_child("joint");
-    joint.append_attribute("name") = (o.name + "_joint").c_str();
-    joint.append_attribute("type") = "free";
-    joint.append_attribute("frictionloss") = "0.5";
-  } else {
-    body.append_child("freejoint").append_attribute("name") = (o.name + "_joint").c_str();
-  }
+  body.append_child("freejoint").append_attribute("name") = (o.name + "_joint").c_str();
   Vec3 centre{}, size{};
   collision_bounds(t, centre, size);
   pugi::xml_node inertial = body.append_child("inertial");

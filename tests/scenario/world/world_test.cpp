@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "scenario/world/scene.h"
@@ -172,6 +173,37 @@ TEST_CASE("world: a sampled scene stays at rest for 60 s", "[world][slow]") {
     INFO(w.objects()[i].name << " at " << w.objects()[i].location);
     CHECK(distance(start[i], w.object_pose(w.objects()[i].name).position) < 0.001);
   }
+}
+
+TEST_CASE("world: cups standing on a newspaper on the table stay where they were put",
+          "[world][slow]") {
+  // A free body on a free body: a load off the newspaper's centre creeps a little under soft
+  // contacts (measured 2.9 mm here); one hanging over its edge slid off (a plate, 12 cm in
+  // 1000 s), which is why the plans put down only what wholly fits on it.
+  SceneSpec spec = default_scene_spec();
+  spec.objects.push_back(
+      {"newspaper_0", "newspaper", "meal_table", {1.7, -1.6, 0.7405}, 0.4, false, "clutter"});
+  spec.objects.push_back({"cup_1", "cup", "meal_table", {1.7, -1.6, 0.7527}, 0.0, false, "extra"});
+  spec.objects.push_back(
+      {"newspaper_1", "newspaper", "meal_table", {2.4, -1.6, 0.7405}, 0.4, false, "clutter"});
+  // Near a corner of the newspaper (the cup's disc 1 cm inside its edges).
+  spec.objects.push_back(
+      {"cup_2", "cup", "meal_table", {2.469, -1.506, 0.7527}, 0.0, false, "extra"});
+  World w(kb(), spec, no_sleep());
+  w.step(200);  // settle
+  std::map<std::string, Vec3> start;
+  for (const char* name : {"newspaper_0", "cup_1", "newspaper_1", "cup_2"}) {
+    start[name] = w.object_pose(name).position;
+  }
+  CHECK(start["cup_1"][2] > start["newspaper_0"][2] + 0.011);  // on it, not through it
+  w.step(30000);
+  auto moved = [&](const std::string& name) {
+    return distance(start[name], w.object_pose(name).position);
+  };
+  CHECK(moved("cup_1") < 0.001);
+  CHECK(moved("newspaper_0") < 0.001);
+  CHECK(moved("cup_2") < 0.005);
+  CHECK(moved("newspaper_1") < 0.001);
 }
 
 TEST_CASE("world: resting objects sleep and wake when the robot comes near", "[world]") {
