@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <set>
 
 #include "recorder/value.h"
 #include "scenario/plans/failure_handling.h"
@@ -187,35 +188,57 @@ bool put_back(const std::string& arm, const std::string& name) {
   return r.body().held_object(r.body().arm(arm)).empty();
 }
 
-/// Sets what the arms hold down instead of dropping it (clean-up of abandoned manipulation):
-/// back where it was picked up when that is in reach, else anywhere free on `table` (if
-/// given); released where it is only when neither works. A dropped object lands on the floor
-/// or on its side, where no later task can use it.
+/// Sets what `arm` holds (`name`) down instead of dropping it: back where it was picked up
+/// when that is in reach, else anywhere free on `table` (if given); released where it is only
+/// when neither works. A dropped object lands on the floor or on its side, where no later task
+/// can use it.
+void set_down(const std::string& arm, const std::string& name, const std::string& table) {
+  Robot& r = robot();
+  const int a = r.body().arm(arm);
+  bool done = put_back(arm, name);
+  if (!done && !table.empty()) {
+    const std::optional<Designator> belief = r.belief(name);
+    const Designator object =
+        Designator::object({{"name", name}, {"type", belief ? belief->text("type") : ""}});
+    with_failure_handling(
+        [&] {
+          place_object(object, Designator::location(
+                                   {{"table", table}, {"anywhere", true}, {"within-reach", true}}));
+        },
+        on<PlanFailure>("drop", [](const PlanFailure&) { return Recovery::kGiveUp; }));
+    // Set down, not set: a later task may fetch it from there.
+    r.placed().erase(name);
+    done = r.body().held_object(a).empty();
+  }
+  if (!done) r.body().release(a);
+  park_arm(arm);
+}
+
+/// Sets what the arms hold down (clean-up of abandoned manipulation), see set_down().
 void set_down_everything(const std::string& table) {
   Robot& r = robot();
   for (const auto& arm : r.arms()) {
-    const int a = r.body().arm(arm);
-    const std::string name = r.body().held_object(a);
-    if (name.empty()) continue;
-    bool done = put_back(arm, name);
-    if (!done && !table.empty()) {
-      const std::optional<Designator> belief = r.belief(name);
-      const Designator object =
-          Designator::object({{"name", name}, {"type", belief ? belief->text("type") : ""}});
-      with_failure_handling(
-          [&] {
-            place_object(object,
-                         Designator::location(
-                             {{"table", table}, {"anywhere", true}, {"within-reach", true}}));
-          },
-          on<PlanFailure>("drop", [](const PlanFailure&) { return Recovery::kGiveUp; }));
-      // Set down, not set: a later task may fetch it from there.
-      r.placed().erase(name);
-      done = r.body().held_object(a).empty();
-    }
-    if (!done) r.body().release(a);
-    park_arm(arm);
+    const std::string name = r.body().held_object(r.body().arm(arm));
+    if (!name.empty()) set_down(arm, name, table);
   }
+}
+
+/// Moves `clutter` (in the way at a seat) with the free arm to a free spot on `table` outside
+/// the seat areas (set down where it can be when that fails).
+void move_out_of_the_way(const Designator& clutter, const std::string& table) {
+  Robot& r = robot();
+  const std::string arm = free_arm();
+  if (arm.empty()) return;
+  const std::string name = clutter.text("name");
+  with_failure_handling(
+      [&] {
+        const Designator held = fetch_object(clutter.with("action", {{"arm", arm}}));
+        place_object(held, Designator::location({{"table", table}, {"anywhere", true}}));
+      },
+      on<PlanFailure>("leave-it", [](const PlanFailure&) { return Recovery::kGiveUp; }));
+  r.placed().erase(name);  // set aside, not set
+  const std::string holding = holding_arm(name);
+  if (!holding.empty()) set_down(holding, name, table);
 }
 
 std::vector<std::string> excluded_names(const Designator& object) {
@@ -830,12 +853,15 @@ const Plan<void(const Designator&, const Designator&)> place_object{
       // Scan the destination for space before putting down (6.1 (a)).
       const Vec3 centre =
           to_world(f, 0.5 * (f.x.first + f.x.second), 0.5 * (f.y.first + f.y.second));
-      look_towards(centre, destination.text("seat", f.table_location));
-      const std::vector<Designator> occupied = with_failure_handling(
-          [&] {
-            return perceive_objects(Designator::object({{"include-placed", true}}));
-          },
-          on<ObjectNotFound>("empty", [](const auto&) { return Recovery::kGiveUp; }));
+      auto scan = [&] {
+        look_towards(centre, destination.text("seat", f.table_location));
+        return with_failure_handling(
+            [&] {
+              return perceive_objects(Designator::object({{"include-placed", true}}));
+            },
+            on<ObjectNotFound>("empty", [](const auto&) { return Recovery::kGiveUp; }));
+      };
+      std::vector<Designator> occupied = scan();
       const double clearance = r.config().placement_clearance;
       const Pose in_hand = r.world().object_pose(name);
       // The height the object, put down at `w` with yaw `yaw`, would stand at when it keeps
@@ -869,8 +895,53 @@ const Plan<void(const Designator&, const Designator&)> place_object{
         if (within_reach && !in_reach(stand, w[0], w[1])) return false;
         return clear_at(w, yaw_of(in_hand));
       };
-      Lazy<PlacementCandidate> spots =
-          r.decisions().placements(destination, type, f.x, f.y, r.situation()).filter(free_at);
+      auto free_spots = [&] {
+        return r.decisions().placements(destination, type, f.x, f.y, r.situation()).filter(free_at);
+      };
+      Lazy<PlacementCandidate> spots = free_spots();
+      // Something that can be picked up (a vase, a napkin holder) keeping the object from its
+      // region is moved out of the way with the free arm, the one nearest the region first.
+      auto clutter_in_the_way =
+          [&](const std::set<std::string>& tried) -> std::optional<Designator> {
+        std::optional<Designator> nearest;
+        double best = 1e9;
+        for (const auto& o : occupied) {
+          const std::string other = o.text("name"), other_type = o.text("type");
+          if (other == name || r.placed().count(other) > 0 || tried.count(other) > 0) continue;
+          if (!r.knowledge().has_object_type(other_type)) continue;
+          const ObjectType& kind = r.knowledge().object_type(other_type);
+          if (kind.grasps.empty() || can_be_stood_upon(kind)) continue;
+          const Vec3 p = position_of(o);
+          const Footprint theirs =
+              footprint_of(r.knowledge(), other_type, p[0], p[1], o.at("pose").value("yaw", 0.0));
+          bool in_the_way = false;
+          for (const double u : {f.x.first, 0.5 * (f.x.first + f.x.second), f.x.second}) {
+            for (const double v : {f.y.first, 0.5 * (f.y.first + f.y.second), f.y.second}) {
+              const Vec3 w = to_world(f, u, v);
+              in_the_way = in_the_way ||
+                           too_close(footprint_of(r.knowledge(), type, w[0], w[1], yaw_of(in_hand)),
+                                     theirs, clearance);
+            }
+          }
+          const double d = std::hypot(p[0] - centre[0], p[1] - centre[1]);
+          if (in_the_way && d < best) {
+            best = d;
+            nearest = o;
+          }
+        }
+        return nearest;
+      };
+      // Each at most once: what could not be moved (or fell over on the way) is not tried again.
+      std::set<std::string> tried;
+      constexpr std::size_t kMostMovedAway = 2;
+      while (!f.anywhere && !spots.has_solutions() && tried.size() < kMostMovedAway) {
+        const std::optional<Designator> clutter = clutter_in_the_way(tried);
+        if (!clutter) break;
+        tried.insert(clutter->text("name"));
+        move_out_of_the_way(*clutter, destination.text("table"));
+        occupied = scan();
+        spots = free_spots();
+      }
       if (!spots.has_solutions()) {
         throw NoPlacementPose(
             "no free spot for " + type + " at " + destination.text("seat", f.table_location),

@@ -883,11 +883,13 @@ TEST_CASE("table setting: the cup the task names is the one picked up, not its n
 
 TEST_CASE("table setting: a cup that cannot go to its seat is set down on the table, not dropped",
           "[plans][episode][set-down]") {
-  // A vase stands in the cup's region at seat 0 (right of and behind the plate):
+  // A vase stands in the cup's region at seat 0 (right of and behind the plate), and the
+  // robot may use only its left arm (the one holding the cup), so it cannot move the vase:
   // NoPlacementPose. The fetch-and-place gives up on this cup, and the robot sets it down
   // free on the table instead of opening its hand where it stands.
   test::TempDir dir("set-down");
   EpisodeOptions options = small_episode(dir.path(), 3);
+  options.variance["allowed-arms"] = {"left"};
   options.scene->objects.push_back(
       {"vase_0", "vase", "meal_table", {1.435, -1.65, 0.7405}, 0.0, false, "clutter"});
   options.context = {{"search-locations", {"sink_area"}}};
@@ -909,6 +911,43 @@ TEST_CASE("table setting: a cup that cannot go to its seat is set down on the ta
   // On the table top (0.74 m), never on the floor; standing.
   CHECK(lowest > 0.7);
   CHECK(result.tasks.at(0).at("placed") == false);
+}
+
+TEST_CASE("table setting: a napkin holder in the cup's region is moved out of the way first",
+          "[plans][episode][clear-seat]") {
+  // The holder stands where the cup goes: the free arm takes it to a free spot on the table
+  // outside the seat areas, then the cup is put down in its region.
+  test::TempDir dir("clear-seat");
+  EpisodeOptions options = small_episode(dir.path(), 3);
+  options.scene->objects.push_back({"napkin_holder_0",
+                                    "napkin_holder",
+                                    "meal_table",
+                                    {1.435, -1.65, 0.7405},
+                                    0.0,
+                                    false,
+                                    "clutter"});
+  options.context = {{"search-locations", {"sink_area"}}};
+  std::optional<Vec3> holder_at;  // where the holder is at the last step
+  options.on_step = [&](World& world) {
+    holder_at = world.object_pose("napkin_holder_0").position;
+  };
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  const recorder::EpisodeData data = load(result.episode_db);
+  bool fetched_holder = false;
+  for (const auto& c : data.contexts) {
+    if (c.task_type != "FetchingAnObject") continue;
+    const auto* type = test::find_parameter(data, c.id, "object-type");
+    fetched_holder = fetched_holder ||
+                     (type && std::get<std::string>(type->value) == "napkin_holder" && *c.success);
+  }
+  CHECK(fetched_holder);
+  CHECK(result.tasks.at(0).at("placed") == true);
+  CHECK(result.tasks.at(0).at("in-region") == true);
+  // On the table, away from the seat (seat 0's area: y -1.72 .. -1.32 around x 1.65).
+  REQUIRE(holder_at);
+  CHECK((*holder_at)[2] > 0.7);
+  CHECK(std::hypot((*holder_at)[0] - 1.435, (*holder_at)[1] + 1.65) > 0.15);
 }
 
 TEST_CASE("table setting: a cup whose region a newspaper covers is put down on the newspaper",
