@@ -238,7 +238,7 @@ EpisodeResult run_episode(const EpisodeOptions& options) {
     return world.object_index(o) >= 0 && world.attach(arm_of(a), o, true);
   };
   physics.detach = [&world, arm_of](int a) { world.detach(arm_of(a)); };
-  Embodiment body(physics, robot_config, stream_seed(options.seed, "motion"));
+  Embodiment body(physics, robot_config, stream_seed(options.seed, "motion"), options.process);
   Perception perception(world, stream_seed(options.seed, "perception"));
   Rng decision_rng(stream_seed(options.seed, "decisions"));
   DecisionSources decisions(kb, *experience, decision_rng);

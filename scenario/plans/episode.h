@@ -44,6 +44,8 @@ struct EpisodeOptions {
   nlohmann::json context = nlohmann::json::object();
   /// Plan settings.
   PlanConfig plan;
+  /// Embodiment settings (tests make every put-down count as failed, say).
+  ProcessConfig process;
   /// Called once per simulation step after the world stepped (tests inject world events).
   std::function<void(World&)> on_step;
   /// Small scenes for tests: this kitchen instead of the sampled one, and/or these tasks

@@ -1039,9 +1039,12 @@ const Plan<Designator(const Designator&, const Designator&)> fetch_and_place{
       RetryCounter same_instance(1);
       std::optional<Designator> again;  // the instance to fetch once more, where it was seen
       bool fetched = false;
+      // After a failure in transport or placing, the instance that was held is still good
+      // (set down on the table): it is not excluded — searching the kitchen twice for another
+      // one, of which there is rarely any, ended such tasks.
       auto another_instance = [&](const PlanFailure& f) {
         const std::string name = f.details().value("object", std::string());
-        if (!name.empty()) excluded.push_back(name);
+        if (!name.empty() && !fetched) excluded.push_back(name);
         set_down_everything(table);
         return other_instance.do_retry();
       };

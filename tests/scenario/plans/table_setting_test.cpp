@@ -913,6 +913,28 @@ TEST_CASE("table setting: a cup that cannot go to its seat is set down on the ta
   CHECK(result.tasks.at(0).at("placed") == false);
 }
 
+TEST_CASE("table setting: a cup whose put-down failed is fetched again, not excluded",
+          "[plans][episode][refetch]") {
+  // Every put-down counts as failed (a tolerance of zero: "came to rest 0.00x m from its
+  // put-down pose", naming the cup, as the knife 2.4 cm off in campaign 18's episode 202).
+  // The fetch-and-place's retry finds the cup where it came to rest and takes it again —
+  // before, it excluded that instance and searched the kitchen for another, of which there is
+  // none.
+  test::TempDir dir("refetch");
+  EpisodeOptions options = small_episode(dir.path(), 3);
+  options.process.placement_tolerance = 0.0;
+  options.context = {{"search-locations", {"sink_area", "meal_table"}}};
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  const recorder::EpisodeData data = load(result.episode_db);
+  int fetched = 0;
+  for (const auto* c : contexts_of(data, "FetchingAnObject")) fetched += *c->success ? 1 : 0;
+  CHECK(fetched == 2);
+  for (const auto& f : data.failures) {
+    CHECK(f.message.find("only excluded instances") == std::string::npos);
+  }
+}
+
 TEST_CASE("table setting: a napkin holder in the cup's region is moved out of the way first",
           "[plans][episode][clear-seat]") {
   // The holder stands where the cup goes: the free arm takes it to a free spot on the table
