@@ -70,6 +70,28 @@ bool BasePlanner::blocked(const BasePose& pose, double padding) {
   return hit;
 }
 
+bool BasePlanner::path_free(const std::vector<BasePose>& path, double padding) {
+  PlanningScene::StateScope state_scope(scene_);
+  auto focus = scene_.focus_robot();
+  const double saved = scene_.set_padding(padding);
+  bool free = true;
+  for (std::size_t i = 0; free && i < path.size(); ++i) {
+    const BasePose& a = path[i];
+    const BasePose& b = i + 1 < path.size() ? path[i + 1] : path[i];
+    const double span =
+        std::max(std::hypot(b.x - a.x, b.y - a.y) / 0.01, std::abs(b.yaw - a.yaw) / 0.01);
+    const int steps = std::max(1, static_cast<int>(std::ceil(span)));
+    for (int k = 0; free && k <= steps; ++k) {
+      const double f = static_cast<double>(k) / steps;
+      scene_.set_base(
+          BasePose{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.yaw + f * (b.yaw - a.yaw)});
+      free = !scene_.in_collision();
+    }
+  }
+  scene_.set_padding(saved);
+  return free;
+}
+
 BasePlanResult BasePlanner::plan(const BasePose& start, const BasePose& goal,
                                  const BasePlannerOptions& options) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);

@@ -55,6 +55,9 @@ class BasePlanner {
 
   /// True if the robot collides at `pose` (with `padding`).
   bool blocked(const BasePose& pose, double padding);
+  /// True if the robot touches nothing (with `padding`) anywhere along `path`, checked at
+  /// 1 cm / 0.01 rad steps between its vertices.
+  bool path_free(const std::vector<BasePose>& path, double padding);
 
   const PlanarBounds& bounds() const { return bounds_; }
 

@@ -324,6 +324,25 @@ bool Embodiment::back_out(int arm) {
   return false;
 }
 
+std::optional<planner::BasePlanResult> Embodiment::retrace_last_drive(
+    const planner::BasePose& start, const planner::BasePose& goal,
+    const planner::BasePlannerOptions& options) {
+  if (last_drive_.size() < 2) return std::nullopt;
+  const planner::BasePose& end = last_drive_.back();
+  if (std::hypot(end.x - start.x, end.y - start.y) > config_.navigation_tolerance ||
+      std::abs(planner::wrap_angle(end.yaw - start.yaw)) > config_.navigation_yaw_tolerance)
+    return std::nullopt;
+  std::vector<planner::BasePose> back(last_drive_.rbegin(), last_drive_.rend());
+  back.front() = start;
+  // Free when it was driven, but the arms or the objects around may have changed since.
+  if (!base_planner_->path_free(back, 0.0)) return std::nullopt;
+  planner::BasePlanResult onward = base_planner_->plan(back.back(), goal, options);
+  if (onward.status != MotionStatus::kSuccess) return std::nullopt;
+  onward.path.insert(onward.path.begin(), back.begin(), back.end() - 1);
+  onward.straight_line = false;
+  return onward;
+}
+
 void Embodiment::drive_straight(const planner::BasePose& from, const planner::BasePose& to) {
   const planner::BaseConfig& b = robot().config().base;
   const auto trajectory = planner::Trajectory::from_path(
@@ -420,6 +439,11 @@ Outcome Embodiment::navigate(const planner::BasePose& goal) {
     start = robot().base_pose(data());
     plan = base_planner_->plan(start, goal, options);
   }
+  // RRTConnect may not find the way back out of a narrow pocket (between a chair and the table)
+  // that the last drive threaded into; retracing that drive does.
+  if (plan.status == MotionStatus::kPlanningFailed && plan.detail.rfind("no path", 0) == 0) {
+    if (auto retraced = retrace_last_drive(start, goal, options)) plan = std::move(*retraced);
+  }
   o.motion = plan.status;
   if (plan.status != MotionStatus::kSuccess) {
     o.failure = Failure::kLocationNotReached;
@@ -434,6 +458,7 @@ Outcome Embodiment::navigate(const planner::BasePose& goal) {
       Eigen::Vector3d(b.max_acceleration, b.max_acceleration, b.max_yaw_acceleration));
   const auto result =
       controller_.follow_base(trajectory, config_.base_tracking, transport_monitor());
+  last_drive_ = plan.path;
   o.motion = result.status;
   if (result.aborted) {
     o.failure = Failure::kObjectLost;

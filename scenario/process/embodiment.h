@@ -200,6 +200,11 @@ class Embodiment {
   Outcome execute_arm(Outcome outcome, const planner::ArmPlanResult& plan) {
     return execute_arm(std::move(outcome), plan, config_.arm_tracking);
   }
+  /// When the base stands where its last drive ended: that drive backwards (checked free
+  /// again) followed by a plan from where it began to `goal`; none when that does not exist.
+  std::optional<planner::BasePlanResult> retrace_last_drive(
+      const planner::BasePose& start, const planner::BasePose& goal,
+      const planner::BasePlannerOptions& options);
   /// A short straight base move at half speed, without planning (escapes and side steps).
   void drive_straight(const planner::BasePose& from, const planner::BasePose& to);
   /// reach_joints, tracked with `tracking`.
@@ -217,6 +222,7 @@ class Embodiment {
   planner::ArmPlanner arm_planner_;
   std::unique_ptr<planner::BasePlanner> base_planner_;
   std::vector<Held> held_;
+  std::vector<planner::BasePose> last_drive_;  ///< path of the last planned drive
   std::vector<Outcome> log_;
   std::uint64_t seed_;
   std::uint64_t queries_ = 0;

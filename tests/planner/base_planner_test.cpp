@@ -1,5 +1,5 @@
-// Tests of planner/base_planner.h: paths around the concave corner, blocked goals,
-// determinism.
+// Tests of planner/base_planner.h: paths around the concave corner (and checking a path),
+// blocked goals, determinism.
 #include "planner/base_planner.h"
 
 #include <catch2/catch.hpp>
@@ -7,31 +7,6 @@
 #include "fixture.h"
 
 using namespace autoexp::planner;
-
-namespace {
-
-// Re-checks a base path at 1 cm / 0.01 rad steps with the given padding.
-bool path_free(PlanningScene& scene, const std::vector<BasePose>& path, double padding) {
-  const double saved = scene.set_padding(padding);
-  bool free = true;
-  for (std::size_t i = 0; free && i + 1 < path.size(); ++i) {
-    const BasePose& a = path[i];
-    const BasePose& b = path[i + 1];
-    const double span =
-        std::max(std::hypot(b.x - a.x, b.y - a.y) / 0.01, std::abs(b.yaw - a.yaw) / 0.01);
-    const int n = std::max(1, static_cast<int>(std::ceil(span)));
-    for (int k = 0; free && k <= n; ++k) {
-      const double f = static_cast<double>(k) / n;
-      scene.set_base(
-          BasePose{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.yaw + f * (b.yaw - a.yaw)});
-      free = !scene.in_collision();
-    }
-  }
-  scene.set_padding(saved);
-  return free;
-}
-
-}  // namespace
 
 TEST_CASE("planner: the base plans around the pantry's concave corner", "[base]") {
   testing::Kitchen k;
@@ -48,7 +23,9 @@ TEST_CASE("planner: the base plans around the pantry's concave corner", "[base]"
   CHECK(r.path.front().x == start.x);
   CHECK(r.path.back().x == Approx(goal.x));
   CHECK(r.path.back().yaw == Approx(goal.yaw));
-  CHECK(path_free(k.scene, r.path, 0.0));
+  CHECK(planner.path_free(r.path, 0.0));
+  // Straight from start to goal would go through the pantry block.
+  CHECK_FALSE(planner.path_free({start, goal}, 0.0));
   // Every vertex stays out of the pantry block (x > 0.8 and y > 0.8).
   for (const auto& p : r.path) CHECK_FALSE((p.x > 0.5 && p.y > 0.5));
 }

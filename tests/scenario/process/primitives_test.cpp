@@ -416,3 +416,32 @@ TEST_CASE("process: a box taken from the fridge's top shelf is backed out to be 
   CHECK(std::hypot(after.x - before.x, after.y - before.y) > 0.1);  // it backed out
   CHECK(body.held_object(right) == "milk_box_0");
 }
+
+TEST_CASE("process: a drive that finds no way on retraces the drive that brought it there",
+          "[navigate]") {
+  // RRTConnect may not find the way back out of a narrow pocket (between a chair and the
+  // table) that the last drive threaded into. Here the planner gets a single iteration, so
+  // only straight lines are found: east of the island to its south-east corner, then to the
+  // floor north of it — a straight line through the island (y -1.2 .. -0.4), while the way
+  // back north and then west is two straight lines.
+  testing::Kitchen k;
+  ProcessConfig process;
+  process.base_planning.max_iterations = 1;
+  autoexp::planner::Physics hooks;
+  hooks.model = k.model.get();
+  hooks.data = k.data.get();
+  Embodiment body(hooks, k.config, 1, process);
+  const BasePose north_east{0.6, 0.3, 0.0};
+  const BasePose south_east{0.6, -1.6, 0.0};
+  const BasePose north_west{-1.0, 0.3, 0.0};
+  REQUIRE(body.navigate(north_east).ok());
+  REQUIRE(body.navigate(south_east).ok());
+  const Outcome o = body.navigate(north_west);
+  INFO(to_json(o).dump());
+  REQUIRE(o.ok());
+  const BasePose at = body.robot().base_pose(k.data.get());
+  CHECK(std::hypot(at.x - north_west.x, at.y - north_west.y) < 0.03);
+  // Straight through the island it would not have gone: it went back north first.
+  const Outcome back = body.navigate(south_east);
+  CHECK(back.ok());
+}
