@@ -80,9 +80,10 @@ const Plan<void(const Designator&)> navigate{
                                    p.at("yaw").get<double>()};
       Robot& r = robot();
       const std::string where = location.text("name", location.text("for"));
-      // A robot boxed in (by doors it left open, between a chair and the table) would search
-      // one impossible drive after another, each exhausting RRTConnect: after a few from this
-      // very pose the next fails at once, until it moves or closes a container.
+      // A robot boxed in (by doors it left open, between a chair and the table, beside a drawer
+      // its arm cannot park past) would try one impossible drive after another, each exhausting
+      // RRTConnect: after a few from this very pose the next fails at once, until it moves or
+      // closes a container.
       const Vec3 here = r.world().base_pose();
       if (r.boxed_in()) {
         throw LocationNotReached(fmt::format("boxed in: the last {} drives from here found no path",
@@ -90,9 +91,7 @@ const Plan<void(const Designator&)> navigate{
                                  {{"location", where}});
       }
       const Outcome o = r.body().navigate(goal);
-      // (The base planner's words for an exhausted search, not a blocked goal.)
-      r.note_drive(here, o.motion == planner::MotionStatus::kPlanningFailed &&
-                             o.detail.rfind("no path", 0) == 0);
+      r.note_drive(here, no_drive_from_here(o));
       throw_on_failure(o, {{"location", where}});
     }};
 

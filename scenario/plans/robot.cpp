@@ -59,6 +59,14 @@ int Robot::looks_for(const std::string& type, const std::string& location) const
   return it == looks_.end() ? 0 : it->second;
 }
 
+bool no_drive_from_here(const Outcome& navigation) {
+  if (navigation.motion != planner::MotionStatus::kPlanningFailed) return false;
+  // (The base planner's words for an exhausted search, not a blocked goal; navigate's for an
+  // arm it could not park.)
+  return navigation.detail.rfind("no path", 0) == 0 ||
+         navigation.detail.rfind("parking the ", 0) == 0;
+}
+
 namespace {
 bool same_stand(const Vec3& a, const Vec3& b) {
   return std::hypot(a[0] - b[0], a[1] - b[1]) < 0.02 && std::abs(a[2] - b[2]) < 0.05;

@@ -45,6 +45,11 @@ struct PlanConfig {
   }
 };
 
+/// True when a drive failed without the base moving because none can start from where it
+/// stands: the path search from there was exhausted, or an empty arm could not be parked for
+/// driving (beside an open drawer). Such drives count towards being boxed in.
+bool no_drive_from_here(const Outcome& navigation);
+
 /// Everything the plans of one episode act on. The references must outlive it.
 class Robot {
  public:

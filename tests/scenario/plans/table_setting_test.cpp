@@ -1066,6 +1066,31 @@ TEST_CASE("table setting: a drawer standing open below the counter is closed to 
   CHECK(pick->start_sim > *closed.front()->end_sim);
 }
 
+TEST_CASE("table setting: drives that cannot start from where the robot stands count as boxed in",
+          "[plans][boxed-in]") {
+  Outcome no_path;
+  no_path.failure = Failure::kLocationNotReached;
+  no_path.motion = planner::MotionStatus::kPlanningFailed;
+  no_path.detail = "no path within 20000 RRTConnect iterations";
+  CHECK(no_drive_from_here(no_path));
+  // An arm that cannot be parked beside an open drawer: every drive from there fails the same
+  // way (a replay of campaign 18's episode 543 failed 636 times so, location after location).
+  Outcome not_parked = no_path;
+  not_parked.failure = Failure::kManipulationFailed;
+  not_parked.detail =
+      "parking the left arm before driving: goal state in collision: l_elbow_flex_link touches "
+      "island_drawer_left (0.002 m)";
+  CHECK(no_drive_from_here(not_parked));
+  // A blocked goal says nothing about the start; a drive that moved is no drive not started.
+  Outcome blocked = no_path;
+  blocked.detail = "goal blocked: base_link touches fridge_door";
+  CHECK_FALSE(no_drive_from_here(blocked));
+  Outcome stopped = no_path;
+  stopped.motion = planner::MotionStatus::kControlFailed;
+  stopped.detail = "base stopped 0.200 m / 0.100 rad from the goal";
+  CHECK_FALSE(no_drive_from_here(stopped));
+}
+
 TEST_CASE("table setting: a robot boxed in stops searching for drives that cannot exist",
           "[plans][episode][boxed-in]") {
   // Four laundry baskets around the start leave no way out. After a few exhausted path
