@@ -13,7 +13,9 @@ furniture:
 # point on the axis) as in the model; `range` the joint limits (closed at the lower one);
 # `handle` the handle's grasp frame on the moving `body` (position, gripper `approach`
 # direction and finger `closing` direction, closed state); `open-degree` the normalised
-# opening (0 closed .. 1 fully open) from which the inside is accessible and visible.
+# opening (0 closed .. 1 fully open) from which the inside is accessible and visible;
+# `self-closing` (doors on cam hinges): `below` that degree the hinge pulls the door shut with
+# `torque` (N m) — the world applies it, and a robot closing the door may let go there.
 containers:
   cupboard:
     label: Cupboard
@@ -26,6 +28,7 @@ containers:
     range: [0, 2.0]
     handle: {site: cupboard_door_handle_site, position: [-2.225, 1.843, 0.65], approach: [0, 1, 0], closing: [1, 0, 0]}
     open-degree: 0.6
+    self-closing: {below: 0.15, torque: 4.0}
   drawer_sink_top:
     label: Drawer
     furniture: sink_counter
@@ -81,6 +84,7 @@ containers:
     range: [0, 2.0]
     handle: {site: fridge_door_handle_site, position: [-2.272, 1.033, 1.07], approach: [-1, 0, 0], closing: [0, 1, 0]}
     open-degree: 0.6
+    self-closing: {below: 0.15, torque: 4.0}
   island_drawer_left:
     label: Drawer
     furniture: island

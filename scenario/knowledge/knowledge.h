@@ -93,6 +93,11 @@ struct Container {
   std::string handle_site;
   Vec3 handle_position{}, handle_approach{}, handle_closing{};  ///< world, closed
   double open_degree = 0.6;  ///< normalised opening from which the inside is accessible
+  /// A door on cam hinges pulls itself shut with `self_closing_torque` (N m) while it is open
+  /// less than this normalised degree (0: it does not): the world applies the torque, and a
+  /// robot closing the door may let go there.
+  double self_closing_degree = 0;
+  double self_closing_torque = 0;
 
   /// Normalised opening degree (0 closed .. 1 fully open) of joint value `q`.
   double degree(double q) const;

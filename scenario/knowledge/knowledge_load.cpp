@@ -331,7 +331,7 @@ struct KnowledgeLoader {
         if (!r.expect_map(n, what)) continue;
         r.check_keys(n,
                      {"label", "furniture", "kind", "joint", "body", "axis", "anchor", "range",
-                      "handle", "open-degree"},
+                      "handle", "open-degree", "self-closing"},
                      what);
         c.label = r.string(r.require(n, "label", what), "label");
         c.furniture = r.string(r.require(n, "furniture", what), "furniture");
@@ -360,6 +360,15 @@ struct KnowledgeLoader {
         }
         if (n["open-degree"])
           c.open_degree = r.number_in(n["open-degree"], 0.0, 1.0, "open-degree");
+        if (YAML::Node sc = n["self-closing"]; sc && r.expect_map(sc, what + " self-closing")) {
+          r.check_keys(sc, {"below", "torque"}, what + " self-closing");
+          c.self_closing_degree =
+              r.number_in(r.require(sc, "below", "self-closing"), 0.0, 1.0, "self-closing below");
+          c.self_closing_torque = r.number_in(r.require(sc, "torque", "self-closing"), 0.0, 100.0,
+                                              "self-closing torque");
+          if (c.kind != Container::Kind::kRevolute)
+            r.error(sc, "self-closing applies to revolute doors; expected kind: revolute");
+        }
         kb.container_names_.push_back(c.name);
         kb.containers_[c.name] = c;
       }

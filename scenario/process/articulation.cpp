@@ -110,6 +110,7 @@ ContainerJoint container_joint(const Container& k) {
   // The knowledge describes the closed state (joint at its lower limit).
   c.handle = joint_motion(c, c.lower).inverse() * c.axis_frame.inverse() * handle;
   c.grasp = Pose::Identity();
+  c.self_closing_degree = k.self_closing_degree;
   return c;
 }
 
@@ -153,6 +154,19 @@ Outcome articulate(Embodiment& body, int arm, const ContainerJoint& c, double de
     whole.motion = motion;
     whole.detail = std::move(detail);
     return finish();
+  };
+  // The last part of a self-closing door's swing needs no hand: let go there and it shuts.
+  auto closed_by_itself = [&]() {
+    const double from = opening_degree(c, d->qpos[joint_qpos]);
+    if (degree > 0.0 || from >= c.self_closing_degree) return false;
+    body.controller().wait(1.5);
+    const double now = opening_degree(c, d->qpos[joint_qpos]);
+    if (now > options.degree_tolerance) return false;
+    whole.failure = Failure::kNone;
+    whole.motion = MotionStatus::kSuccess;
+    whole.detail =
+        fmt::format("degree {:.2f}: the {} shut itself from degree {:.2f}", now, c.container, from);
+    return true;
   };
   const double q0 = d->qpos[joint_qpos];
   const double q1 = joint_value(c, degree);
@@ -311,14 +325,19 @@ Outcome articulate(Embodiment& body, int arm, const ContainerJoint& c, double de
         // Let go of the handle before reporting.
         body.release(arm);
         body.unhand(arm, c.body);
+        if (closed_by_itself()) return finish();
         return fail(
             Failure::kManipulationPoseUnreachable, MotionStatus::kNoIkSolution,
             fmt::format("degree {:.2f} of the {}: {}", opening_degree(c, qk), c.container, why));
       }
       // Move the door as far as planned: a later grasp from another stand can go on from there.
       const Outcome moved = execute(waypoints);
-      if (!moved.ok()) return fail(moved.failure, moved.motion, moved.detail);
+      if (!moved.ok()) {
+        if (closed_by_itself()) return finish();
+        return fail(moved.failure, moved.motion, moved.detail);
+      }
       body.controller().wait(0.3);
+      if (closed_by_itself()) return finish();
       return fail(Failure::kManipulationPoseUnreachable, MotionStatus::kNoIkSolution,
                   fmt::format("degree {:.2f} of the {}: {}; stopped at degree {:.2f}",
                               opening_degree(c, qk), c.container, why,
@@ -336,6 +355,7 @@ Outcome articulate(Embodiment& body, int arm, const ContainerJoint& c, double de
   // where it should be and the hand is back out of the way.
   if (!executed.ok() && !(arrived && executed.detail.rfind("opening trajectory:", 0) == 0))
     return fail(executed.failure, executed.motion, executed.detail);
+  if (!arrived && closed_by_itself()) return finish();
   if (!arrived)
     return fail(Failure::kManipulationFailed, MotionStatus::kSuccess,
                 fmt::format("the {} stopped at degree {:.2f} instead of {:.2f}", c.container,

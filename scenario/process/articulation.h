@@ -33,6 +33,8 @@ struct ContainerJoint {
   double upper = 0.0;                                    ///< joint value at degree 1
   /// Handle frame → TCP grasp frame (T_H^G); the TCP's x axis is the approach direction.
   planner::Pose grasp = planner::Pose::Identity();
+  /// Below this opening degree the door pulls itself shut (cam hinges; 0: it does not).
+  double self_closing_degree = 0.0;
 };
 
 /// Reads type, axis, limits and the handle pose of `joint` from the model (current state of
@@ -72,7 +74,8 @@ struct ArticulationOptions {
 /// (the container then stays where it was, or is moved as far as the trajectory could be
 /// followed when that is at least min_partial_degree),
 /// manipulation-failed when the handle is not enclosed or the degree is not reached,
-/// control-failed when the execution does not follow.
+/// control-failed when the execution does not follow. Closing a self-closing door that the
+/// trajectory brought below its self-closing degree succeeds once the door has shut itself.
 Outcome articulate(Embodiment& body, int arm, const ContainerJoint& container, double degree,
                    const ArticulationOptions& options = {});
 

@@ -92,7 +92,13 @@ World::World(const KnowledgeBase& kb, SceneSpec spec, Options options)
     if (m->geom_group[g] == 1 && m->geom_contype[g] != 0) robot_geoms_.push_back(g);
   }
   for (const auto& name : kb.containers()) {
-    articulated_joints_.push_back(joint_id(kb.container(name).joint));
+    const Container& c = kb.container(name);
+    const int j = joint_id(c.joint);
+    articulated_joints_.push_back(j);
+    if (c.self_closing_degree > 0 && c.self_closing_torque > 0) {
+      self_closing_.push_back({m->jnt_qposadr[j], m->jnt_dofadr[j],
+                               c.joint_value(c.self_closing_degree), c.self_closing_torque});
+    }
   }
   for (Arm arm : {Arm::kLeft, Arm::kRight}) {
     const std::string eq = std::string(arm_prefix(arm)) + "_grasp";
@@ -150,6 +156,10 @@ void World::step(int steps) {
     if (options_.gravity_compensation) {
       for (int dof : robot_dofs_) d->qfrc_applied[dof] = d->qfrc_bias[dof];
     }
+    // Closed at the joint's lower limit: the cam pulls towards it over the last part of the
+    // swing, and not at all beyond.
+    for (const auto& h : self_closing_)
+      d->qfrc_applied[h.dof] = d->qpos[h.qpos] < h.below ? -h.torque : 0.0;
     if (options_.sleep) {
       update_sleep();
       for (const auto& o : state_) {

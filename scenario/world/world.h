@@ -164,6 +164,11 @@ class World {
   Vec3 robot_centre_{};           // bounding sphere of the robot's geoms (world)
   double robot_radius_ = 0;
   std::vector<int> articulated_joints_;  // container joints (moving furniture wakes objects)
+  struct SelfClosingHinge {
+    int qpos = -1, dof = -1;
+    double below = 0, torque = 0;  // joint value (rad) under which it pulls, N m
+  };
+  std::vector<SelfClosingHinge> self_closing_;  // doors on cam hinges (furniture.yaml)
   std::array<int, 2> grasp_eq_{-1, -1};
   std::array<int, 2> attached_{-1, -1};  // object index per arm
   double last_step_time_ = -1;           // d->time after the last step() (detects raw mj_step)

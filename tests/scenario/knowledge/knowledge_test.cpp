@@ -136,6 +136,11 @@ TEST_CASE("knowledge: containers say how they open", "[knowledge]") {
   CHECK(kb().container_of("fridge_middle_shelf") == &fridge);
   CHECK(kb().container_of("sink_area") == nullptr);
   CHECK(kb().container("dishwasher").axis[0] == Approx(1.0));
+  // Cam hinges: the fridge and cupboard doors pull themselves shut; drawers do not.
+  CHECK(fridge.self_closing_degree == Approx(0.15));
+  CHECK(fridge.self_closing_torque > 0);
+  CHECK(kb().container("cupboard").self_closing_degree > 0);
+  CHECK(drawer.self_closing_degree == 0);
   CHECK(kb().table("meal_table").seats.size() == 2);
   CHECK(kb().seat_number("mary") == 1);
 }
@@ -189,6 +194,14 @@ TEST_CASE("knowledge: bad knowledge files are reported with file, line and colum
     replace_in(dir / "residence.yaml", "{location: cupboard_top_shelf, prior: 0.3}",
                "{location: cupboard_top_shelf, prior: 0.4}");
     CHECK(load_error(dir).find("sum to") != std::string::npos);
+  }
+  SECTION("a drawer that closes itself") {
+    const auto dir = copy_knowledge("self_closing_drawer");
+    replace_in(dir / "furniture.yaml", "    joint: drawer_sink_top_joint\n",
+               "    joint: drawer_sink_top_joint\n    self-closing: {below: 0.1, torque: 2}\n");
+    const std::string error = load_error(dir);
+    CHECK(error.find("furniture.yaml:") != std::string::npos);
+    CHECK(error.find("self-closing applies to revolute doors") != std::string::npos);
   }
   SECTION("YAML syntax error") {
     const auto dir = copy_knowledge("syntax");

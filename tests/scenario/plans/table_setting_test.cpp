@@ -559,11 +559,12 @@ TEST_CASE("table setting: a drawer searched in vain is closed with the knife tha
   CHECK(result.open_containers.empty());
 }
 
-TEST_CASE("table setting: a fridge door that stops short of closed is grasped again and closed",
+TEST_CASE("table setting: a fridge door the arm cannot take all the way shuts itself",
           "[plans][episode][fridge][partly-closed]") {
   // Searched in vain for a bowl, the fridge is closed again. Following the door round its
   // hinge the arm cannot take it the last part of the way from where it stands (base against
-  // the fridge); grasped again from there, the rest is short.
+  // the fridge): without its cam hinge it had to be grasped again from there. Let go below
+  // its self-closing degree, it shuts itself: one closing, done.
   test::TempDir dir("fridge-close");
   EpisodeOptions options = fridge_milk_episode(dir.path());
   options.tasks = std::vector<Task>{absent_bowl_task()};
@@ -572,16 +573,9 @@ TEST_CASE("table setting: a fridge door that stops short of closed is grasped ag
   INFO(result.tasks.dump());
   const recorder::EpisodeData data = load(result.episode_db);
   const auto closed = contexts_of(data, "ClosingAContainer");
-  REQUIRE(!closed.empty());
-  for (const auto* c : closed) {
-    const auto* degree = test::find_parameter(data, c->id, "opening-degree");
-    REQUIRE(degree);
-    UNSCOPED_INFO("close from " << std::get<double>(degree->value) << ": " << *c->success);
-  }
-  // Closed again at once (not left ajar until the table's clean-up).
-  REQUIRE(closed.size() == 2);
-  CHECK(*closed.back()->success);
-  CHECK(closed.back()->start_sim - *closed.front()->end_sim < 0.5);
+  REQUIRE(closed.size() == 1);
+  CHECK(*closed.front()->success);
+  for (const auto& f : data.failures) CHECK(f.message.find("close-container") == std::string::npos);
   CHECK(test::count_contexts(data, "CleaningUp") >= 1);
   CHECK(result.open_containers.empty());
 }

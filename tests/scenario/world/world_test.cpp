@@ -1,6 +1,7 @@
 // Tests of scenario/world/world.h and scene.h: the default kitchen loads without
 // interpenetration, nothing at rest drifts, sleeping objects wake when something comes near,
-// drawers carry their contents, grasp welds hold and release, gravity compensation holds arms.
+// drawers carry their contents, grasp welds hold and release, gravity compensation holds arms,
+// cam hinges shut the fridge and the cupboard.
 #include "scenario/world/world.h"
 
 #include <catch2/catch.hpp>
@@ -357,4 +358,22 @@ TEST_CASE("world: containers open and close kinematically", "[world]") {
   CHECK_FALSE(w.is_open("fridge"));
   CHECK_THROWS_AS(w.opening_degree("attic"), std::out_of_range);
   CHECK_THROWS_AS(w.object_pose("teapot_0"), std::out_of_range);
+}
+
+TEST_CASE("world: the fridge and cupboard doors pull themselves shut over the last of their swing",
+          "[world]") {
+  // Cam hinges (furniture.yaml `self-closing`): let go below the degree, the door closes; let
+  // go beyond it, the door stays where it was left.
+  World w(kb(), default_scene_spec(), no_sleep());
+  for (const char* door : {"fridge", "cupboard"}) {
+    const double below = kb().container(door).self_closing_degree;
+    REQUIRE(below > 0.1);
+    INFO(door);
+    w.set_opening_degree(door, below - 0.05);
+    w.step(static_cast<int>(1.5 / w.model()->opt.timestep));
+    CHECK(w.opening_degree(door) < 0.01);
+    w.set_opening_degree(door, below + 0.1);
+    w.step(static_cast<int>(1.5 / w.model()->opt.timestep));
+    CHECK(w.opening_degree(door) == Approx(below + 0.1).margin(0.01));
+  }
 }
