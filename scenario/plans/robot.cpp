@@ -61,9 +61,10 @@ int Robot::looks_for(const std::string& type, const std::string& location) const
 
 bool no_drive_from_here(const Outcome& navigation) {
   if (navigation.motion != planner::MotionStatus::kPlanningFailed) return false;
-  // (The base planner's words for an exhausted search, not a blocked goal; navigate's for an
-  // arm it could not park.)
+  // (The base planner's words for an exhausted search and for a start it could not back out
+  // of, not a blocked goal; navigate's for an arm it could not park.)
   return navigation.detail.rfind("no path", 0) == 0 ||
+         navigation.detail.rfind("start in collision", 0) == 0 ||
          navigation.detail.rfind("parking the ", 0) == 0;
 }
 

@@ -46,8 +46,9 @@ struct PlanConfig {
 };
 
 /// True when a drive failed without the base moving because none can start from where it
-/// stands: the path search from there was exhausted, or an empty arm could not be parked for
-/// driving (beside an open drawer). Such drives count towards being boxed in.
+/// stands: the path search from there was exhausted, the base touches something it could not
+/// back away from (a cup fallen against it), or an empty arm could not be parked for driving
+/// (beside an open drawer). Such drives count towards being boxed in.
 bool no_drive_from_here(const Outcome& navigation);
 
 /// Everything the plans of one episode act on. The references must outlive it.

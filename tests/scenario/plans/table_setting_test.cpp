@@ -1075,6 +1075,11 @@ TEST_CASE("table setting: drives that cannot start from where the robot stands c
       "parking the left arm before driving: goal state in collision: l_elbow_flex_link touches "
       "island_drawer_left (0.002 m)";
   CHECK(no_drive_from_here(not_parked));
+  // A cup fallen against the base that escape_contact could not get away from: campaign 20's
+  // episode 206 (v2) failed 2405 times so.
+  Outcome touching = no_path;
+  touching.detail = "start in collision: base_link touches cup_1";
+  CHECK(no_drive_from_here(touching));
   // A blocked goal says nothing about the start; a drive that moved is no drive not started.
   Outcome blocked = no_path;
   blocked.detail = "goal blocked: base_link touches fridge_door";
