@@ -94,6 +94,23 @@ bool BasePlanner::path_free(const std::vector<BasePose>& path, double padding) {
 
 BasePlanResult BasePlanner::plan(const BasePose& start, const BasePose& goal,
                                  const BasePlannerOptions& options) {
+  BasePlanResult padded = search(start, goal, options);
+  if (padded.status == MotionStatus::kSuccess || padded.detail.rfind("no path", 0) != 0 ||
+      options.relaxed_padding >= options.padding)
+    return padded;
+  // Campaign 22's episode 107: beside an open sink drawer, near the fridge, every drive found
+  // no path with 3 cm of padding, and each found one with 1 cm; the robot was taken for boxed
+  // in and gave its tasks up.
+  BasePlannerOptions relaxed = options;
+  relaxed.padding = std::max(0.0, options.relaxed_padding);
+  BasePlanResult narrow = search(start, goal, relaxed);
+  narrow.iterations += padded.iterations;
+  narrow.checks += padded.checks;
+  return narrow.status == MotionStatus::kSuccess ? narrow : padded;
+}
+
+BasePlanResult BasePlanner::search(const BasePose& start, const BasePose& goal,
+                                   const BasePlannerOptions& options) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   BasePlanResult result;
   PlanningScene::StateScope state_scope(scene_);

@@ -28,6 +28,10 @@ struct BasePlannerOptions {
   int shortcut_iterations = 60;     ///< random shortcut attempts
   bool try_straight_line = true;
   double padding = 0.03;  ///< m kept between the robot and the environment
+  /// When the search finds no path with `padding`, it searches once more keeping only this
+  /// much (m): the way between an open drawer and the fridge may be narrower than the padding
+  /// allows. Not below 0; at or above `padding`: no second search.
+  double relaxed_padding = 0.01;
   std::uint64_t seed = 1;
 };
 
@@ -50,6 +54,8 @@ class BasePlanner {
   explicit BasePlanner(PlanningScene& scene);
   BasePlanner(PlanningScene& scene, PlanarBounds bounds) : scene_(scene), bounds_(bounds) {}
 
+  /// A collision-free path from `start` to `goal`: a straight line if free, else RRTConnect
+  /// with the padding, else RRTConnect with the relaxed padding (options.relaxed_padding).
   BasePlanResult plan(const BasePose& start, const BasePose& goal,
                       const BasePlannerOptions& options = {});
 
@@ -62,6 +68,9 @@ class BasePlanner {
   const PlanarBounds& bounds() const { return bounds_; }
 
  private:
+  BasePlanResult search(const BasePose& start, const BasePose& goal,
+                        const BasePlannerOptions& options);
+
   PlanningScene& scene_;
   PlanarBounds bounds_;
 };

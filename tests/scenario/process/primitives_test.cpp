@@ -445,3 +445,35 @@ TEST_CASE("process: a drive that finds no way on retraces the drive that brought
   const Outcome back = body.navigate(south_east);
   CHECK(back.ok());
 }
+
+TEST_CASE("process: beside an open drawer the base finds a way narrower than its padding",
+          "[navigate]") {
+  // Campaign 22's episode 107: with the sink's top drawer open, between it and the fridge,
+  // every drive found no path with 3 cm of padding (and each found one with 1 cm); the robot
+  // was taken for boxed in and gave its tasks up.
+  testing::Kitchen k;
+  const int drawer = mj_name2id(k.model.get(), mjOBJ_JOINT, "drawer_sink_top_joint");
+  REQUIRE(drawer >= 0);
+  const BasePose start{-1.604, 0.996, 1.664};
+  const BasePose goal{-1.929, 1.259, 0.887};
+  auto drive = [&](double relaxed_padding) {
+    k.data->qpos[k.model->jnt_qposadr[drawer]] = k.model->jnt_range[2 * drawer + 1];
+    k.data->qpos[k.body->robot().torso().qpos] = 0.25;  // the working height
+    k.body->robot().set_base_pose(k.data.get(), start);
+    mj_forward(k.model.get(), k.data.get());
+    ProcessConfig process;
+    process.base_planning.relaxed_padding = relaxed_padding;
+    Embodiment body(autoexp::planner::Physics(k.model.get(), k.data.get()), k.config, 1, process);
+    const Outcome o = body.navigate(goal);
+    return std::make_pair(o, body.robot().base_pose(k.data.get()));
+  };
+  const auto [padded, stayed] = drive(0.03);
+  INFO(to_json(padded).dump());
+  CHECK(padded.failure == Failure::kLocationNotReached);
+  CHECK_THAT(padded.detail, Catch::StartsWith("no path"));
+  CHECK(std::hypot(stayed.x - start.x, stayed.y - start.y) < 0.02);
+  const auto [relaxed, at] = drive(autoexp::planner::BasePlannerOptions{}.relaxed_padding);
+  INFO(to_json(relaxed).dump());
+  REQUIRE(relaxed.ok());
+  CHECK(std::hypot(at.x - goal.x, at.y - goal.y) < 0.03);
+}
