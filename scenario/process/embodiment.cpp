@@ -2,6 +2,7 @@
 #include "scenario/process/embodiment.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -200,6 +201,26 @@ std::vector<std::string> Embodiment::registered_objects_colliding(int arm,
     const std::string& other = c.body2;
     if (!scene_.is_registered(other) || scene_.attached_arm(other)) continue;
     if (std::find(names.begin(), names.end(), other) == names.end()) names.push_back(other);
+  }
+  return names;
+}
+
+std::vector<std::string> Embodiment::pushable_floor_objects() {
+  std::vector<std::string> names;
+  if (config_.pushable_mass <= 0.0) return names;
+  const mjModel* m = model();
+  const mjData* d = data();
+  for (int b = 1; b < m->nbody; ++b) {
+    if (m->body_rootid[b] != b || robot().is_robot_body(b) || m->body_jntnum[b] != 1 ||
+        m->jnt_type[m->body_jntadr[b]] != mjJNT_FREE)
+      continue;
+    // Object frames sit at the bottom: on the floor the frame is at the floor.
+    if (d->xpos[3 * b + 2] > 0.02 || m->body_subtreemass[b] > config_.pushable_mass) continue;
+    const char* name = mj_id2name(m, mjOBJ_BODY, b);
+    const bool held =
+        std::any_of(held_.begin(), held_.end(), [&](const Held& h) { return h.body == b; });
+    if (!name || held) continue;
+    names.emplace_back(name);
   }
   return names;
 }
@@ -444,6 +465,24 @@ Outcome Embodiment::navigate(const planner::BasePose& goal) {
   if (plan.status == MotionStatus::kPlanningFailed && plan.detail.rfind("no path", 0) == 0) {
     if (auto retraced = retrace_last_drive(start, goal, options)) plan = std::move(*retraced);
   }
+  // A laundry basket left in the passage between the island and the counters (with the
+  // fridge door open beyond it) closed the way to the west of the kitchen (campaign 23's
+  // episode 43): when no way around exists, the base drives as if light things on the floor
+  // were not there, slowly, and pushes them aside.
+  double speed = 1.0;
+  std::string pushing;  // "pushing ... aside: ", said when that drive fails
+  if (plan.status == MotionStatus::kPlanningFailed && plan.detail.rfind("no path", 0) == 0) {
+    const std::vector<std::string> pushable = pushable_floor_objects();
+    if (!pushable.empty()) {
+      auto ignore = scene_.without_objects(pushable);
+      planner::BasePlanResult through = base_planner_->plan(start, goal, options);
+      if (through.status == MotionStatus::kSuccess) {
+        plan = std::move(through);
+        speed = config_.push_speed;
+        pushing = fmt::format("pushing {} aside: ", fmt::join(pushable, ", "));
+      }
+    }
+  }
   o.motion = plan.status;
   if (plan.status != MotionStatus::kSuccess) {
     o.failure = Failure::kLocationNotReached;
@@ -454,7 +493,7 @@ Outcome Embodiment::navigate(const planner::BasePose& goal) {
   for (const auto& p : plan.path) path.push_back(Eigen::Vector3d(p.x, p.y, p.yaw));
   const planner::BaseConfig& b = robot().config().base;
   const auto trajectory = planner::Trajectory::from_path(
-      path, Eigen::Vector3d(b.max_speed, b.max_speed, b.max_yaw_rate),
+      path, Eigen::Vector3d(speed * b.max_speed, speed * b.max_speed, speed * b.max_yaw_rate),
       Eigen::Vector3d(b.max_acceleration, b.max_acceleration, b.max_yaw_acceleration));
   const auto result =
       controller_.follow_base(trajectory, config_.base_tracking, transport_monitor());
@@ -462,7 +501,7 @@ Outcome Embodiment::navigate(const planner::BasePose& goal) {
   o.motion = result.status;
   if (result.aborted) {
     o.failure = Failure::kObjectLost;
-    o.detail = result.detail;
+    o.detail = pushing + result.detail;
     return finish(o);
   }
   const planner::BasePose reached = robot().base_pose(data());
@@ -471,8 +510,8 @@ Outcome Embodiment::navigate(const planner::BasePose& goal) {
   if (result.status != MotionStatus::kSuccess || error > config_.navigation_tolerance ||
       yaw_error > config_.navigation_yaw_tolerance) {
     o.failure = Failure::kLocationNotReached;
-    o.detail = fmt::format("base stopped {:.3f} m / {:.3f} rad from the goal{}{}", error, yaw_error,
-                           result.detail.empty() ? "" : ": ", result.detail);
+    o.detail = fmt::format("{}base stopped {:.3f} m / {:.3f} rad from the goal{}{}", pushing, error,
+                           yaw_error, result.detail.empty() ? "" : ": ", result.detail);
   }
   return finish(o);
 }

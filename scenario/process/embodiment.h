@@ -53,6 +53,11 @@ struct ProcessConfig {
   double park_tolerance = 0.035;
   double head_speed = 1.0;    ///< rad/s
   double torso_speed = 0.05;  ///< m/s
+  /// Things standing on the floor up to this mass (kg; a laundry basket, a cardboard box,
+  /// something dropped) the base may push aside when no way around them exists; 0: none.
+  double pushable_mass = 5.0;
+  /// Speed of a drive that pushes something, as a share of the base's maximum.
+  double push_speed = 0.3;
 };
 
 /// The robot's embodiment in one simulation. Owns the planning scene (its own model copy),
@@ -213,6 +218,9 @@ class Embodiment {
   /// Registered objects, not held, that the robot touches in the simulation now or that lie
   /// over its base (dropped onto it: they ride along and would block every park pose).
   std::vector<std::string> loose_objects_on_robot();
+  /// Free bodies (not the robot's, not held) resting on the floor that weigh at most
+  /// config().pushable_mass.
+  std::vector<std::string> pushable_floor_objects();
   /// Registered objects, not held, that arm `arm` at `q` collides with in the planning scene.
   std::vector<std::string> registered_objects_colliding(int arm, const Eigen::VectorXd& q);
 

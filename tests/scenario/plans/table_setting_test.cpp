@@ -1090,12 +1090,8 @@ TEST_CASE("table setting: drives that cannot start from where the robot stands c
   CHECK_FALSE(no_drive_from_here(stopped));
 }
 
-TEST_CASE("table setting: a robot boxed in stops searching for drives that cannot exist",
-          "[plans][episode][boxed-in]") {
-  // Four laundry baskets around the start leave no way out. After a few exhausted path
-  // searches from there, drives fail at once instead of each searching again.
-  test::TempDir dir("boxed-in");
-  EpisodeOptions options = small_episode(dir.path(), 3);
+// Four laundry baskets around the robot's start leave no way out.
+void ring_of_baskets(EpisodeOptions& options) {
   options.scene->robot_start = {0.0, 0.0, 0.0};
   int k = 0;
   for (const auto& [x, y, yaw] : std::vector<std::array<double, 3>>{
@@ -1108,6 +1104,16 @@ TEST_CASE("table setting: a robot boxed in stops searching for drives that canno
                                       true,
                                       "obstacle"});
   }
+}
+
+TEST_CASE("table setting: a robot boxed in stops searching for drives that cannot exist",
+          "[plans][episode][boxed-in]") {
+  // Baskets it may not push: after a few exhausted path searches from there, drives fail at
+  // once instead of each searching again.
+  test::TempDir dir("boxed-in");
+  EpisodeOptions options = small_episode(dir.path(), 3);
+  ring_of_baskets(options);
+  options.process.pushable_mass = 0.0;
   options.context = {{"search-locations", {"sink_area", "island_left", "island_right"}}};
   // Three tasks: the two after the first are given up untried, not searched for at every
   // location with drives that fail at once.
@@ -1128,6 +1134,23 @@ TEST_CASE("table setting: a robot boxed in stops searching for drives that canno
     CHECK(task.at("placed") == false);
     CHECK(task.at("failure") == "LocationNotReached");
   }
+}
+
+TEST_CASE("table setting: a robot in a ring of laundry baskets pushes its way out",
+          "[plans][episode][boxed-in]") {
+  // The same ring; the baskets (3 kg) may be pushed: the first drive plans through one, the
+  // robot leaves the ring and sets the cup.
+  test::TempDir dir("push-out");
+  EpisodeOptions options = small_episode(dir.path(), 3);
+  ring_of_baskets(options);
+  const EpisodeResult result = run_episode(options);
+  INFO(result.tasks.dump());
+  const recorder::EpisodeData data = load(result.episode_db);
+  int boxed_in = 0;
+  for (const auto& f : data.failures) boxed_in += f.message.rfind("boxed in:", 0) == 0;
+  CHECK(boxed_in == 0);
+  REQUIRE(result.tasks.size() == 1);
+  CHECK(result.tasks[0].at("placed") == true);
 }
 
 }  // namespace
