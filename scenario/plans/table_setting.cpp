@@ -355,6 +355,16 @@ std::vector<std::string> other_open_containers(const std::string& keep) {
   return out;
 }
 
+/// Whether `failure` says the robot touched a container standing open other than `keep`.
+bool names_open_container(const PlanFailure& failure, const std::string& keep) {
+  const std::string what = failure.what();
+  for (const auto& other : other_open_containers(keep)) {
+    if (what.find("touches " + robot().knowledge().container(other).body) != std::string::npos)
+      return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 // --- search ------------------------------------------------------------------------------
@@ -412,9 +422,15 @@ const Plan<Designator(const Designator&, const Designator&)> inspect_location{
                                    ? 1.0
                                    : std::min(1.0, c.open_degree + r.config().door_margin));
               },
-              on<ManipulationFailure>("partly-open", [&](const PlanFailure&) {
+              on<ManipulationFailure>("partly-open", [&](const PlanFailure& f) {
                 const double degree = r.world().opening_degree(container_name);
                 if (!r.world().is_open(container_name)) {
+                  // Run into another open container (an island drawer behind the robot at
+                  // the fridge): a regrasp would run into it again; closing it comes first.
+                  if (names_open_container(f, container_name)) {
+                    if (degree > 0.02) r.opened(container_name);
+                    return Recovery::kEscalate;
+                  }
                   if (degree > degree_before + 0.05 &&
                       regrasp_door.do_retry() == Recovery::kRetry) {
                     degree_before = degree;

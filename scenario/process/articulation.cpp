@@ -226,14 +226,15 @@ Outcome articulate(Embodiment& body, int arm, const ContainerJoint& c, double de
     return w;
   };
   waypoints.push_back(waypoint());
-  // Blocked if a non-hand robot link (or the base) touches anything, the held container included.
-  auto blocked = [&]() {
-    if (!scene.in_collision()) return false;
+  // Blocked if a non-hand robot link (or the base) touches anything, the held container
+  // included: what touches what, or "" when free.
+  auto blocked = [&]() -> std::string {
+    if (!scene.in_collision()) return {};
     for (const auto& hit : scene.collisions()) {
       const int b = scene.body_id(hit.body1);
-      if (robot.is_robot_body(b)) return true;
+      if (robot.is_robot_body(b)) return hit.body1 + " touches " + hit.body2;
     }
-    return false;
+    return {};
   };
   // Whole-body execution of planned waypoints: base and arm together, the container dragged
   // along by the weld; then the hand lets go, backs off and parks.
@@ -309,8 +310,9 @@ Outcome articulate(Embodiment& body, int arm, const ContainerJoint& c, double de
       // Keep a reserve: the hand must still be able to back off the handle from here.
       if (!ik.solve_local(arm, target * back_off, r.q).success) continue;
       scene.set_arm(arm, r.q);
-      if (blocked()) {
-        why = "every reachable pose collides with the " + c.container;
+      // Name what is in the way: an open drawer behind the robot, not only the container.
+      if (const std::string hit = blocked(); !hit.empty()) {
+        why = "every reachable pose collides (" + hit + ")";
         continue;
       }
       base = candidate;

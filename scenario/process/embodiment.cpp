@@ -285,7 +285,9 @@ Outcome Embodiment::park(int arm) {
   return move_to_joints(arm, robot().arm(arm).park, "park", tracking);
 }
 
-Pose Embodiment::carry_pose(int arm) {
+Pose Embodiment::carry_pose(int arm) { return carry_pose(arm, config_.carry_sideways); }
+
+Pose Embodiment::carry_pose(int arm, double sideways) {
   sync();
   const planner::BasePose base = robot().base_pose(data());
   const planner::ArmModel& a = robot().arm(arm);
@@ -295,7 +297,7 @@ Pose Embodiment::carry_pose(int arm) {
   const double c = std::cos(base.yaw);
   const double s = std::sin(base.yaw);
   const double fx = config_.carry_forward;
-  const double fy = side * config_.carry_sideways;
+  const double fy = side * sideways;
   const Eigen::Vector3d point(base.x + c * fx - s * fy, base.y + s * fx + c * fy, z);
   const std::string& object = held_object(arm);
   if (object.empty())  // empty hand: TCP level, pointing ahead
@@ -313,9 +315,17 @@ Outcome Embodiment::carry(int arm) {
   // Deep in a shelf or the fridge the carry pose in front of the robot lies inside the
   // furniture (or the way there does): the base backs out with the object in the hand, and the
   // arm tries once more from there.
-  const bool blocked = o.failure == Failure::kManipulationPoseUnreachable ||
-                       o.motion == planner::MotionStatus::kPlanningFailed;
-  if (blocked && back_out(arm)) o = reach(arm, carry_pose(arm), "carry");
+  auto blocked = [](const Outcome& r) {
+    return r.failure == Failure::kManipulationPoseUnreachable ||
+           r.motion == planner::MotionStatus::kPlanningFailed;
+  };
+  if (blocked(o) && back_out(arm)) o = reach(arm, carry_pose(arm), "carry");
+  // An open door on the arm's side (the fridge's, for the left hand: campaign 23) is in the
+  // way of the upper arm swinging out to the side: the object is carried nearer the middle.
+  for (const double share : {0.5, 0.0}) {
+    if (!blocked(o)) break;
+    o = reach(arm, carry_pose(arm, share * config_.carry_sideways), "carry");
+  }
   return o;
 }
 

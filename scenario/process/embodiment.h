@@ -112,11 +112,14 @@ class Embodiment {
   /// up or outwards to the arm's side; the first after which the arm parks wins.
   Outcome retract(int arm);
   /// Carry pose: ahead of the base at shoulder height on the arm's side; a held object keeps
-  /// its current (upright) orientation, an empty hand points ahead.
+  /// its current (upright) orientation, an empty hand points ahead. Where that is blocked the
+  /// base backs out, then the object is carried nearer the middle (half, then none of
+  /// `carry_sideways`).
   Outcome carry(int arm);
   /// The carry TCP pose for the arm at the current base pose (the held object's centre — its
-  /// body frame — is at the carry point).
+  /// body frame — is at the carry point), `sideways` towards the arm's side.
   planner::Pose carry_pose(int arm);
+  planner::Pose carry_pose(int arm, double sideways);
 
   // --- Grasping (Figure 4.8a) ---
   /// TCP pose that grasps `object` with the handle/grasp frame `object_to_grasp` (T_O^H in

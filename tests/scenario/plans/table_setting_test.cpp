@@ -829,7 +829,8 @@ TEST_CASE("table setting: a drawer left open behind the robot is closed to open 
   // The island's left drawer stands pulled out (searched and left open by an earlier task):
   // the robot at the fridge's handle has it at its back, and opening the door, which swings
   // towards the robot, needs the floor the drawer covers. The opening closes the drawer and
-  // tries again instead of giving the fridge up.
+  // tries again instead of giving the fridge up — at once, the failure naming the drawer,
+  // without first grasping the door again where it stopped (campaign 23: two failed opens).
   test::TempDir dir("fridge-drawer");
   EpisodeOptions options = fridge_milk_episode(dir.path());
   bool opened_drawer = false;
@@ -842,8 +843,14 @@ TEST_CASE("table setting: a drawer left open behind the robot is closed to open 
   INFO(result.tasks.dump());
   const recorder::EpisodeData data = load(result.episode_db);
   const auto opened = contexts_of(data, "OpeningAContainer");
-  REQUIRE(!opened.empty());
-  CHECK(*opened.back()->success);
+  // The first time the fridge opens (the milk box may be put back into it later).
+  const auto first_open =
+      std::find_if(opened.begin(), opened.end(), [](const auto* c) { return *c->success; });
+  REQUIRE(first_open != opened.end());
+  CHECK(first_open - opened.begin() == 1);
+  std::string failures;
+  for (const auto& f : data.failures) failures += f.message + "\n";
+  CHECK_THAT(failures, Catch::Contains("touches island_drawer_left"));
   const auto* inspect = test::find_context(data, "InspectingLocation");
   REQUIRE(inspect);
   CHECK(*inspect->success);

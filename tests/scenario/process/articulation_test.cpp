@@ -119,6 +119,26 @@ TEST_CASE("process: the fridge door opens while the robot evades it, and closes"
   CHECK(degree_of(k, door) == Approx(0.0).margin(0.05));
 }
 
+TEST_CASE("process: a fridge door blocked by an open island drawer names the drawer",
+          "[articulation][door]") {
+  // Campaign 23: robots that had left island_drawer_left open opened the fridge from the
+  // semantic map's stand; the base, orbiting with the door, ran into the drawer behind it at
+  // degree 0.30 and the failure said only that every pose "collides with the fridge".
+  testing::Kitchen k(5);
+  const KnowledgeBase kb = KnowledgeBase::load(KnowledgeBase::default_dir());
+  const ContainerJoint door = container_joint(kb.container("fridge"));
+  const int drawer = mj_name2id(k.model.get(), mjOBJ_JOINT, "island_drawer_left_joint");
+  k.data->qpos[k.model->jnt_qposadr[drawer]] = 0.45;
+  Embodiment& body = *k.body;
+  REQUIRE(body.navigate({-1.57, 0.50, M_PI}).ok());
+  REQUIRE(body.move_torso(0.25).ok());
+  const Outcome opened = open_container(body, body.arm("right"), door, 0.64);
+  INFO(to_json(opened).dump());
+  REQUIRE_FALSE(opened.ok());
+  CHECK(opened.failure == Failure::kManipulationPoseUnreachable);
+  CHECK_THAT(opened.detail, Catch::Contains("touches island_drawer_left"));
+}
+
 TEST_CASE(
     "process: the cupboard door opens from in front of its hinge, closes, and the robot "
     "drives off",

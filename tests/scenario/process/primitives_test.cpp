@@ -417,6 +417,41 @@ TEST_CASE("process: a box taken from the fridge's top shelf is backed out to be 
   CHECK(body.held_object(right) == "milk_box_0");
 }
 
+TEST_CASE("process: the hand beside the open fridge door carries the box nearer the middle",
+          "[grasp][carry]") {
+  // Campaign 23: learned robots took the milk box from the top shelf with the left hand, the
+  // open door on that side (degree 0.64), from a stand like the one above; backed out, the left
+  // upper arm still swung into the door on its way to the carry pose beside the robot.
+  testing::Kitchen k;
+  Embodiment& body = *k.body;
+  const int door = mj_name2id(k.model.get(), mjOBJ_JOINT, "fridge_door_joint");
+  k.data->qpos[k.model->jnt_qposadr[door]] = 0.64 * 2.0;
+  const KnowledgeBase kb = KnowledgeBase::load(KnowledgeBase::default_dir());
+  const Grasp* side = nullptr;
+  for (const Grasp& g : kb.grasps("milk_box"))
+    if (g.name == "side") side = &g;
+  REQUIRE(side != nullptr);
+  const Pose box = autoexp::planner::make_pose_rpy({-2.571, 0.747, 1.14}, 0, 0, 0.0);
+  k.place("milk_box_0", box);
+  const BasePose stand{-1.852, 0.991, 3.468};
+  REQUIRE(body.navigate(stand).ok());
+  REQUIRE(body.move_torso(0.25).ok());
+  body.scene().register_object("milk_box_0");
+  body.scene().add_object("milk_box_0", box);
+  const Pose grasp = choose_grasp_frame(*side, box, Eigen::Vector3d(stand.x, stand.y, 0.0), 0.5);
+  const int left = body.arm("left");
+  Outcome o = body.pregrasp(left, "milk_box_0", grasp, side->width);
+  if (o.ok()) o = body.grasp(left, "milk_box_0", grasp);
+  if (o.ok()) o = body.enclose(left, "milk_box_0");
+  if (o.ok()) o = body.lift(left);
+  INFO(to_json(o).dump());
+  REQUIRE(o.ok());
+  const Outcome carried = body.carry(left);
+  INFO(to_json(carried).dump());
+  CHECK(carried.ok());
+  CHECK(body.held_object(left) == "milk_box_0");
+}
+
 TEST_CASE("process: a drive that finds no way on retraces the drive that brought it there",
           "[navigate]") {
   // RRTConnect may not find the way back out of a narrow pocket (between a chair and the
