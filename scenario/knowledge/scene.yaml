@@ -29,7 +29,8 @@ floor-obstacles:
     - [-1.7, 0.3, 0.9, 1.2]
     - [0.6, -0.9, 2.7, 1.3]
     - [-1.8, -2.3, 1.0, -1.45]
-  # no obstacle within this distance of the robot's start pose or a furniture front
+  # no obstacle within this distance (plus its half diagonal) of the robot's start pose;
+  # in front of furniture one may stand (where to stand stays a question)
   keep-clear-radius: 0.9
 # chairs at the meal table: pulled out from the table (m), shifted sideways (m), turned (rad).
 # The table stands against the south wall with its seats 0.22 m from its north edge, so the

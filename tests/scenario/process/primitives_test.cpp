@@ -380,14 +380,13 @@ TEST_CASE("process: a milk box believed 8 mm beside where it stands is still gra
   CHECK(Eigen::Vector3d(now.linear().col(2)).z() > 0.95);  // upright in the hand
 }
 
-TEST_CASE("process: a box taken from the fridge's top shelf is backed out to be carried",
-          "[grasp][carry]") {
-  // Standing close enough to reach the back of the shelf, the carry pose in front of the robot
-  // lies inside the fridge: the base backs out with the box in the hand, then the arm carries.
-  testing::Kitchen k;
+namespace {
+/// Stands in front of the fridge, its door at `door_angle` (rad), close enough to reach the
+/// back of the top shelf, and picks the milk box there with `arm` (side grasp) and lifts it.
+Outcome lift_box_from_top_shelf(testing::Kitchen& k, int arm, double door_angle) {
   Embodiment& body = *k.body;
   const int door = mj_name2id(k.model.get(), mjOBJ_JOINT, "fridge_door_joint");
-  k.data->qpos[k.model->jnt_qposadr[door]] = 1.3;
+  k.data->qpos[k.model->jnt_qposadr[door]] = door_angle;
   const KnowledgeBase kb = KnowledgeBase::load(KnowledgeBase::default_dir());
   const Grasp* side = nullptr;
   for (const Grasp& g : kb.grasps("milk_box"))
@@ -401,13 +400,24 @@ TEST_CASE("process: a box taken from the fridge's top shelf is backed out to be 
   body.scene().register_object("milk_box_0");
   body.scene().add_object("milk_box_0", box);
   const Pose grasp = choose_grasp_frame(*side, box, Eigen::Vector3d(stand.x, stand.y, 0.0), 0.5);
+  Outcome o = body.pregrasp(arm, "milk_box_0", grasp, side->width);
+  if (o.ok()) o = body.grasp(arm, "milk_box_0", grasp);
+  if (o.ok()) o = body.enclose(arm, "milk_box_0");
+  if (o.ok()) o = body.lift(arm);
+  return o;
+}
+}  // namespace
+
+TEST_CASE("process: a box taken from the fridge's top shelf is backed out to be carried",
+          "[grasp][carry]") {
+  // Standing close enough to reach the back of the shelf, the carry pose in front of the robot
+  // lies inside the fridge: the base backs out with the box in the hand, then the arm carries.
+  testing::Kitchen k;
+  Embodiment& body = *k.body;
   const int right = body.arm("right");
-  Outcome o = body.pregrasp(right, "milk_box_0", grasp, side->width);
-  if (o.ok()) o = body.grasp(right, "milk_box_0", grasp);
-  if (o.ok()) o = body.enclose(right, "milk_box_0");
-  if (o.ok()) o = body.lift(right);
-  INFO(to_json(o).dump());
-  REQUIRE(o.ok());
+  const Outcome lifted = lift_box_from_top_shelf(k, right, 1.3);
+  INFO(to_json(lifted).dump());
+  REQUIRE(lifted.ok());
   const BasePose before = body.robot().base_pose(k.data.get());
   const Outcome carried = body.carry(right);
   INFO(to_json(carried).dump());
@@ -420,32 +430,14 @@ TEST_CASE("process: a box taken from the fridge's top shelf is backed out to be 
 TEST_CASE("process: the hand beside the open fridge door carries the box nearer the middle",
           "[grasp][carry]") {
   // Campaign 23: learned robots took the milk box from the top shelf with the left hand, the
-  // open door on that side (degree 0.64), from a stand like the one above; backed out, the left
-  // upper arm still swung into the door on its way to the carry pose beside the robot.
+  // open door on that side (degree 0.64 of its 2 rad); backed out, the left upper arm still
+  // swung into the door on its way to the carry pose beside the robot.
   testing::Kitchen k;
   Embodiment& body = *k.body;
-  const int door = mj_name2id(k.model.get(), mjOBJ_JOINT, "fridge_door_joint");
-  k.data->qpos[k.model->jnt_qposadr[door]] = 0.64 * 2.0;
-  const KnowledgeBase kb = KnowledgeBase::load(KnowledgeBase::default_dir());
-  const Grasp* side = nullptr;
-  for (const Grasp& g : kb.grasps("milk_box"))
-    if (g.name == "side") side = &g;
-  REQUIRE(side != nullptr);
-  const Pose box = autoexp::planner::make_pose_rpy({-2.571, 0.747, 1.14}, 0, 0, 0.0);
-  k.place("milk_box_0", box);
-  const BasePose stand{-1.852, 0.991, 3.468};
-  REQUIRE(body.navigate(stand).ok());
-  REQUIRE(body.move_torso(0.25).ok());
-  body.scene().register_object("milk_box_0");
-  body.scene().add_object("milk_box_0", box);
-  const Pose grasp = choose_grasp_frame(*side, box, Eigen::Vector3d(stand.x, stand.y, 0.0), 0.5);
   const int left = body.arm("left");
-  Outcome o = body.pregrasp(left, "milk_box_0", grasp, side->width);
-  if (o.ok()) o = body.grasp(left, "milk_box_0", grasp);
-  if (o.ok()) o = body.enclose(left, "milk_box_0");
-  if (o.ok()) o = body.lift(left);
-  INFO(to_json(o).dump());
-  REQUIRE(o.ok());
+  const Outcome lifted = lift_box_from_top_shelf(k, left, 0.64 * 2.0);
+  INFO(to_json(lifted).dump());
+  REQUIRE(lifted.ok());
   const Outcome carried = body.carry(left);
   INFO(to_json(carried).dump());
   CHECK(carried.ok());
