@@ -12,11 +12,13 @@ import sys
 from archive import open_archive
 
 db = open_archive(sys.argv[1])
+complete = {eid for eid, in db.execute("select id from em_episodes where complete=1")}
 meta = collections.defaultdict(dict)
 for eid, key, value in db.execute(
     "select episode_id,key,value from em_metadata where key in ('seed','variance','models','tasks','scene')"
 ):
-    meta[eid][key] = value
+    if eid in complete:  # a running campaign's open episodes have no outcome yet
+        meta[eid][key] = value
 
 
 def tasks(m):
