@@ -365,10 +365,13 @@ Lazy<PlacementCandidate> DecisionSources::placements(const Designator& destinati
     fixed.push_back(
         {p.at("x").get<double>(), p.at("y").get<double>(), p.value("yaw", 0.0), kFromTask});
   }
+  // The yaw in the seat frame the object is put down with (as held), what the model is asked
+  // about with each spot.
+  const double yaw = destination.properties().value("held-yaw", 0.0);
   std::vector<PlacementCandidate> drawn;
   for (int i = 0; i < config_.placement_samples; ++i) {
     drawn.push_back({rng_->uniform(x_range.first, x_range.second),
-                     rng_->uniform(y_range.first, y_range.second), 0.0, kFromHeuristic});
+                     rng_->uniform(y_range.first, y_range.second), yaw, kFromHeuristic});
   }
   std::vector<PlacementCandidate> ranked =
       experience_->rank_placements(object_type, drawn, situation);

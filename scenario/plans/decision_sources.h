@@ -189,7 +189,8 @@ class DecisionSources {
                               const Situation& situation);
 
   /// Placements inside a destination region box (seat frame intervals): the designator's
-  /// "placement" (task: {x, y, yaw}), the expectation model's order (experience), otherwise
+  /// "placement" (task: {x, y, yaw}), the expectation model's order (experience: asked about
+  /// each spot with the designator's "held-yaw", the object's yaw in the seat frame), otherwise
   /// uniform random points of the region (knowledge gives the region, chance the point); then
   /// every point of a grid over the region, nearest its centre first (the room the draws
   /// missed where the region is mostly covered).

@@ -184,14 +184,31 @@ std::vector<PlacementCandidate> LearnedExperience::rank_placements(
     const std::string& object_type, const std::vector<PlacementCandidate>& valid,
     const Situation&) const {
   std::vector<std::optional<double>> success;
+  double best = -1;
   for (const auto& p : valid) {
     success.push_back(predicted_success(config_.place_task, {{"object-type", object_type},
                                                              {"placement-x", p.x},
                                                              {"placement-y", p.y},
                                                              {"placement-yaw", p.yaw}}));
+    if (success.back()) best = std::max(best, *success.back());
   }
-  // The plan filters these by free space afterwards.
-  return rank(valid, success, config_.min_success, true);
+  // The spots within the margin of the best keep their (heuristic) order; the others follow,
+  // best first. None is dropped: the plan filters them by free space afterwards. Nothing to
+  // say against any spot leaves the order to the heuristic.
+  std::vector<PlacementCandidate> promising;
+  std::vector<std::optional<double>> worse_success;
+  std::vector<PlacementCandidate> worse;
+  for (std::size_t i = 0; i < valid.size(); ++i) {
+    if (success[i].value_or(best) >= best - config_.placement_margin) {
+      promising.push_back(valid[i]);
+    } else {
+      worse.push_back(valid[i]);
+      worse_success.push_back(success[i]);
+    }
+  }
+  if (worse.empty()) return {};
+  for (auto& p : rank(worse, worse_success, 0.0, true)) promising.push_back(p);
+  return promising;
 }
 
 }  // namespace autoexp::scenario::plans

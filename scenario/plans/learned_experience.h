@@ -29,6 +29,11 @@ struct LearnedExperienceConfig {
   /// Ranking: candidates predicted to succeed with less than this are dropped (unless every
   /// candidate is; then the ranking is kept whole).
   double min_success = 0.05;
+  /// Placements: a spot goes behind the heuristic's order only when its predicted success is
+  /// at least this far below the best spot's. Spots of one seat region differ in prediction by
+  /// a few thousandths (a split on a handful of instances deep in a tree); ordering by such
+  /// differences put every cutlery spot in the same half of the region.
+  double placement_margin = 0.1;
   /// Task types whose expectation models rank grasps and placements.
   std::string grasp_task = "PickingUpAnObject";
   std::string place_task = "PlacingAnObject";

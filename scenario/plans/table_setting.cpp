@@ -912,7 +912,10 @@ const Plan<void(const Designator&, const Designator&)> place_object{
         return clear_at(w, yaw_of(in_hand));
       };
       auto free_spots = [&] {
-        return r.decisions().placements(destination, type, f.x, f.y, r.situation()).filter(free_at);
+        return r.decisions()
+            .placements(destination.with("held-yaw", wrap(yaw_of(in_hand) - f.yaw)), type, f.x, f.y,
+                        r.situation())
+            .filter(free_at);
       };
       Lazy<PlacementCandidate> spots = free_spots();
       // Something that can be picked up (a vase, a napkin holder) keeping the object from its

@@ -2,6 +2,7 @@
 // version learned from a recorder archive of table-setting memories answers the decision
 // points — residence priors in order, base poses from the grasp costmaps, grasps ranked by
 // the expectation model — and load_experience_models reads it.
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include "learners/failure_taxonomy_learning.h"
@@ -241,14 +242,35 @@ TEST_CASE("placements predicted to fail come last and are not dropped", "[placin
   REQUIRE(*hopeless < 0.05);
   const std::vector<PlacementCandidate> drawn = {{0.15, 0.0, 0.0, kFromHeuristic},
                                                  {-0.15, 0.1, 0.0, kFromHeuristic},
-                                                 {0.1, -0.1, 0.0, kFromHeuristic},
-                                                 {-0.1, -0.1, 0.0, kFromHeuristic}};
+                                                 {-0.12, -0.1, 0.0, kFromHeuristic},
+                                                 {-0.1, 0.05, 0.0, kFromHeuristic}};
   const auto ranked = models->rank_placements("cup", drawn, {});
   REQUIRE(ranked.size() == drawn.size());
-  CHECK(ranked[0].x < 0);
-  CHECK(ranked[1].x < 0);
-  CHECK(ranked[2].x > 0);
-  CHECK(ranked[3].x > 0);
+  // The promising ones in the order they came in, the hopeless one last.
+  CHECK(ranked[0].y == drawn[1].y);
+  CHECK(ranked[1].y == drawn[2].y);
+  CHECK(ranked[2].y == drawn[3].y);
+  CHECK(ranked[3].x == drawn[0].x);
+}
+
+TEST_CASE("placements the model hardly tells apart keep the heuristic's order", "[placing]") {
+  // Within the region the model trusts, predictions differ by less than the margin: the
+  // ranking has nothing to say, and the random draws keep their order (and source).
+  const LearnedWithPlacing placing;
+  const auto models = LearnedExperience::load(placing.models);
+  std::vector<PlacementCandidate> drawn;
+  std::vector<double> predicted;
+  for (const double x : {-0.15, -0.12, -0.1}) {
+    for (const double y : {-0.1, 0.0, 0.1}) {
+      drawn.push_back({x, y, 0.0, kFromHeuristic});
+      predicted.push_back(*models->predicted_success(
+          "PlacingAnObject", {{"object-type", "cup"}, {"placement-x", x}, {"placement-y", y}}));
+    }
+  }
+  const auto [lo, hi] = std::minmax_element(predicted.begin(), predicted.end());
+  INFO("predicted success " << *lo << " .. " << *hi);
+  REQUIRE(*hi - *lo < 0.1);
+  CHECK(models->rank_placements("cup", drawn, {}).empty());
 }
 
 TEST_CASE("load_experience_models reads a model version and reports bad ones") {

@@ -60,3 +60,17 @@ TEST_CASE("placements: the grid's successive spots lie apart where there is room
     CHECK(std::hypot(grid[i].x - grid[i - 1].x, grid[i].y - grid[i - 1].y) >= 0.08 - 1e-9);
   }
 }
+
+TEST_CASE("placements: the draws carry the yaw the object is held at", "[plans][placements]") {
+  // The expectation model is asked about each spot at the yaw the object will be put down
+  // with (a knife lies across the seat), not at a yaw of 0.
+  const auto none = load_experience_models({});
+  Rng rng(5);
+  DecisionSources decisions(kb(), *none, rng);
+  Lazy<PlacementCandidate> spots = decisions.placements(
+      Designator::location({{"held-yaw", 1.2}}), "butter_knife", {-0.06, 0.06}, {0.17, 0.26}, {});
+  for (int i = 0; i < decisions.config().placement_samples; ++i) {
+    REQUIRE(spots.has_solutions());
+    CHECK(spots.next_solution().yaw == Approx(1.2));
+  }
+}
