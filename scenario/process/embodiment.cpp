@@ -478,10 +478,13 @@ Outcome Embodiment::navigate(const planner::BasePose& goal) {
   // A laundry basket left in the passage between the island and the counters (with the
   // fridge door open beyond it) closed the way to the west of the kitchen (campaign 23's
   // episode 43): when no way around exists, the base drives as if light things on the floor
-  // were not there, slowly, and pushes them aside.
+  // were not there, slowly, and pushes them aside. A base that stalled pushing them, wedged
+  // against one where no short move backs it out, drives on the same way (campaign 25: each
+  // learned robot's first drive of one episode ended so, and every later drive failed).
   double speed = 1.0;
   std::string pushing;  // "pushing ... aside: ", said when that drive fails
-  if (plan.status == MotionStatus::kPlanningFailed && plan.detail.rfind("no path", 0) == 0) {
+  if (plan.status == MotionStatus::kPlanningFailed &&
+      (plan.detail.rfind("no path", 0) == 0 || plan.detail.rfind("start in collision", 0) == 0)) {
     const std::vector<std::string> pushable = pushable_floor_objects();
     if (!pushable.empty()) {
       auto ignore = scene_.without_objects(pushable);
