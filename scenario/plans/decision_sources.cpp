@@ -307,12 +307,14 @@ Lazy<GraspCandidate> DecisionSources::grasps(const Designator& action,
       }
     }
   }
+  // The heuristic: random among the syntactically valid options (batch 0's order). The
+  // experience reorders them where its predictions tell them apart.
+  shuffle(valid, *rng_);
   std::vector<GraspCandidate> ranked = experience_->rank_grasps(object_type, valid, situation);
   if (!ranked.empty()) {
     for (auto& r : ranked) r.source = kFromExperience;
     return Lazy<GraspCandidate>::from(std::move(ranked));
   }
-  shuffle(valid, *rng_);  // batch 0: random among the syntactically valid options
   return Lazy<GraspCandidate>::from(std::move(valid));
 }
 

@@ -43,6 +43,36 @@ std::vector<T> rank(const std::vector<T>& valid, const std::vector<std::optional
   return out;
 }
 
+/// Candidates predicted within `margin` of the best keep their order (the heuristic's) and
+/// come first; the others follow, best first. Empty when no candidate is worse than that (or
+/// none is known): the ranking has nothing to say. As in rank(), candidates below `min_success`
+/// are dropped unless `keep_hopeless` or every candidate is.
+template <typename T>
+std::vector<T> rank_beyond_margin(const std::vector<T>& valid,
+                                  const std::vector<std::optional<double>>& success, double margin,
+                                  double min_success, bool keep_hopeless) {
+  double best = -1;
+  for (const auto& s : success) {
+    if (s) best = std::max(best, *s);
+  }
+  if (best < 0) return {};
+  const bool keep = keep_hopeless || best < min_success;
+  std::vector<T> out, worse;
+  std::vector<std::optional<double>> worse_success;
+  for (std::size_t i = 0; i < valid.size(); ++i) {
+    const double value = success[i].value_or(best);
+    if (value < best - margin) {
+      worse.push_back(valid[i]);
+      worse_success.push_back(success[i]);
+    } else if (keep || value >= min_success) {
+      out.push_back(valid[i]);
+    }
+  }
+  if (worse.empty()) return {};
+  for (auto& c : rank(worse, worse_success, min_success, keep)) out.push_back(c);
+  return out;
+}
+
 }  // namespace
 
 std::unique_ptr<LearnedExperience> LearnedExperience::load(const std::filesystem::path& dir,
@@ -177,38 +207,21 @@ std::vector<GraspCandidate> LearnedExperience::rank_grasps(const std::string& ob
         predicted_success(config_.grasp_task,
                           {{"object-type", object_type}, {"arm", g.arm}, {"grasp-type", g.grasp}}));
   }
-  return rank(valid, success, config_.min_success);
+  return rank_beyond_margin(valid, success, config_.grasp_margin, config_.min_success, false);
 }
 
 std::vector<PlacementCandidate> LearnedExperience::rank_placements(
     const std::string& object_type, const std::vector<PlacementCandidate>& valid,
     const Situation&) const {
   std::vector<std::optional<double>> success;
-  double best = -1;
   for (const auto& p : valid) {
     success.push_back(predicted_success(config_.place_task, {{"object-type", object_type},
                                                              {"placement-x", p.x},
                                                              {"placement-y", p.y},
                                                              {"placement-yaw", p.yaw}}));
-    if (success.back()) best = std::max(best, *success.back());
   }
-  // The spots within the margin of the best keep their (heuristic) order; the others follow,
-  // best first. None is dropped: the plan filters them by free space afterwards. Nothing to
-  // say against any spot leaves the order to the heuristic.
-  std::vector<PlacementCandidate> promising;
-  std::vector<std::optional<double>> worse_success;
-  std::vector<PlacementCandidate> worse;
-  for (std::size_t i = 0; i < valid.size(); ++i) {
-    if (success[i].value_or(best) >= best - config_.placement_margin) {
-      promising.push_back(valid[i]);
-    } else {
-      worse.push_back(valid[i]);
-      worse_success.push_back(success[i]);
-    }
-  }
-  if (worse.empty()) return {};
-  for (auto& p : rank(worse, worse_success, 0.0, true)) promising.push_back(p);
-  return promising;
+  // None is dropped: the plan filters the spots by free space afterwards.
+  return rank_beyond_margin(valid, success, config_.placement_margin, 0.0, true);
 }
 
 }  // namespace autoexp::scenario::plans

@@ -4,6 +4,7 @@
 // the expectation model — and load_experience_models reads it.
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "learners/failure_taxonomy_learning.h"
 #include "learners/learn.h"
@@ -229,6 +230,33 @@ TEST_CASE("the expectation model ranks grasps by predicted success") {
   REQUIRE(side.has_value());
   CHECK(*side > *top);
   CHECK_FALSE(models->predicted_success("Dancing", {}).has_value());
+}
+
+TEST_CASE("grasps the model hardly tells apart keep the heuristic's order", "[grasping]") {
+  // The memories draw the arm at random and it does not matter: the two arms' side grasps of
+  // a plate are predicted alike and keep the (random) order they came in, ahead of the top
+  // grasps (which always fail); with nothing but such grasps the ranking has nothing to say.
+  const auto models = LearnedExperience::load(learned().models);
+  auto predicted = [&](const std::string& arm, const std::string& grasp) {
+    return *models->predicted_success(
+        "PickingUpAnObject", {{"object-type", "plate"}, {"arm", arm}, {"grasp-type", grasp}});
+  };
+  INFO("left/side " << predicted("left", "side") << ", right/side " << predicted("right", "side"));
+  REQUIRE(std::abs(predicted("left", "side") - predicted("right", "side")) < 0.05);
+  for (const std::string first : {"left", "right"}) {
+    const std::string second = first == "left" ? "right" : "left";
+    const std::vector<GraspCandidate> drawn = {{first, "top", kFromKnowledge},
+                                               {first, "side", kFromKnowledge},
+                                               {second, "top", kFromKnowledge},
+                                               {second, "side", kFromKnowledge}};
+    const auto ranked = models->rank_grasps("plate", drawn, {});
+    REQUIRE(ranked.size() >= 2);
+    CHECK(ranked[0].arm == first);
+    CHECK(ranked[0].grasp == "side");
+    CHECK(ranked[1].arm == second);
+    CHECK(ranked[1].grasp == "side");
+    CHECK(models->rank_grasps("plate", {drawn[1], drawn[3]}, {}).empty());
+  }
 }
 
 TEST_CASE("placements predicted to fail come last and are not dropped", "[placing]") {
