@@ -36,8 +36,8 @@ struct LearnedExperienceConfig {
   double placement_margin = 0.1;
   /// Grasps: the same for arm and grasp type. A knife's grasps with either arm differ in
   /// prediction by 0.01-0.03 (campaign 26's v4: left/top 0.317, right/top 0.286); ordering by
-  /// that had the learned robots take 80 % of their cutlery with the left arm, whose placings
-  /// succeeded 0.58 of the time against the right arm's 0.76 (batch 0, at random: 0.66, 0.74).
+  /// that had the learned robots take 73 % of their cutlery with the left arm, whose placings
+  /// succeeded 0.59 of the time against the right arm's 0.68 (batch 0, at random: 0.66, 0.74).
   double grasp_margin = 0.05;
   /// Task types whose expectation models rank grasps and placements.
   std::string grasp_task = "PickingUpAnObject";
