@@ -24,3 +24,25 @@ def subtree(kids, i):
             out.append(k)
             stack.append(k)
     return out
+
+
+def model_versions(db):
+    """{episode id: model version ('b0' for batch 0)} of the complete episodes."""
+    out = {}
+    for eid, in db.execute("select id from em_episodes where complete=1"):
+        row = db.execute("select value from em_metadata where episode_id=? and key='models'",
+                         (eid,)).fetchone()
+        out[eid] = (row[0] if row else "") or "b0"
+    return out
+
+
+def episode_tree(db, eid):
+    """An episode's contexts {id: (parent id, task type, success)} and their parameters
+    {context id: {name: [values in recorded order]}}."""
+    ctx = {r[0]: r[1:] for r in db.execute(
+        "select id,parent_id,task_type,success from em_contexts where episode_id=?", (eid,))}
+    par = collections.defaultdict(lambda: collections.defaultdict(list))
+    for cid, name, val in db.execute("select context_id,name,value from em_parameters "
+                                     "where episode_id=? order by context_id, seq", (eid,)):
+        par[cid][name].append(val)
+    return ctx, par

@@ -6,24 +6,16 @@ usage: placing_by_arm.py ARCHIVE [object types, comma-separated]"""
 import collections
 import sys
 
-from archive import open_archive, children, subtree
+from archive import children, episode_tree, model_versions, open_archive, subtree
 
 db = open_archive(sys.argv[1])
 types = set(sys.argv[2].split(",")) if len(sys.argv) > 2 else None
-ver = {}
-for eid, in db.execute("select id from em_episodes where complete=1"):
-    md = dict(db.execute("select key,value from em_metadata where episode_id=?", (eid,)))
-    ver[eid] = md.get("models", "") or "b0"
+ver = model_versions(db)
 counts = collections.Counter()  # (group, arm/grasp, spot tried, placed)
 for eid, v in ver.items():
     group = "batch 0" if v == "b0" else "learned"
-    ctx = {r[0]: r[1:] for r in db.execute(
-        "select id,parent_id,task_type,success from em_contexts where episode_id=?", (eid,))}
+    ctx, par = episode_tree(db, eid)
     kids = children(ctx)
-    par = collections.defaultdict(lambda: collections.defaultdict(list))
-    for cid, name, val in db.execute("select context_id,name,value from em_parameters "
-                                     "where episode_id=? order by context_id, seq", (eid,)):
-        par[cid][name].append(val)
     picks = sorted(i for i, (_, task, ok) in ctx.items() if task == "PickingUpAnObject" and ok)
     for i, (_, task, success) in ctx.items():
         if task != "PlacingAnObject":
