@@ -46,3 +46,16 @@ def episode_tree(db, eid):
                                      "where episode_id=? order by context_id, seq", (eid,)):
         par[cid][name].append(val)
     return ctx, par
+
+
+def placings(db, types=None):
+    """Each PlacingAnObject context of the complete episodes, of the object `types` when given:
+    (group 'batch 0' or 'learned', its episode's (contexts, parameters, children), context id,
+    success)."""
+    for eid, version in model_versions(db).items():
+        ctx, par = episode_tree(db, eid)
+        tree = (ctx, par, children(ctx))
+        for i, (_, task, success) in ctx.items():
+            kind = par[i]["object-type"][0] if par[i]["object-type"] else "?"
+            if task == "PlacingAnObject" and (not types or kind in types):
+                yield ("batch 0" if version == "b0" else "learned"), tree, i, success

@@ -6,28 +6,19 @@ usage: placing_by_arm.py ARCHIVE [object types, comma-separated]"""
 import collections
 import sys
 
-from archive import children, episode_tree, model_versions, open_archive, subtree
+from archive import open_archive, placings, subtree
 
 db = open_archive(sys.argv[1])
 types = set(sys.argv[2].split(",")) if len(sys.argv) > 2 else None
-ver = model_versions(db)
 counts = collections.Counter()  # (group, arm/grasp, spot tried, placed)
-for eid, v in ver.items():
-    group = "batch 0" if v == "b0" else "learned"
-    ctx, par = episode_tree(db, eid)
-    kids = children(ctx)
-    picks = sorted(i for i, (_, task, ok) in ctx.items() if task == "PickingUpAnObject" and ok)
-    for i, (_, task, success) in ctx.items():
-        if task != "PlacingAnObject":
-            continue
-        kind = par[i]["object-type"][0] if par[i]["object-type"] else "?"
-        if types and kind not in types:
-            continue
-        tried = any(par[k]["placement-source"] for k in subtree(kids, i))
-        before = [p for p in picks if p < i]  # contexts are numbered in the order they began
-        grasp = par[before[-1]]["grasp-type"][0] if before and par[before[-1]]["grasp-type"] else "?"
-        arm = par[i]["arm"][0] if par[i]["arm"] else "?"
-        counts[(group, f"{arm}/{grasp}", tried, success)] += 1
+for group, (ctx, par, kids), i, success in placings(db, types):
+    # the last successful pick before the placing (contexts are numbered as they began)
+    picks = [p for p, (_, task, ok) in ctx.items() if task == "PickingUpAnObject" and ok and p < i]
+    pick = max(picks) if picks else None
+    grasp = par[pick]["grasp-type"][0] if pick is not None and par[pick]["grasp-type"] else "?"
+    arm = par[i]["arm"][0] if par[i]["arm"] else "?"
+    tried = any(par[k]["placement-source"] for k in subtree(kids, i))
+    counts[(group, f"{arm}/{grasp}", tried, success)] += 1
 print("group    arm/grasp     placings  no spot        placed")
 for group, how in sorted({k[:2] for k in counts}):
     n = sum(c for k, c in counts.items() if k[:2] == (group, how))

@@ -5,24 +5,14 @@ against the learned versions. usage: placing_by_source.py ARCHIVE [object types,
 import collections
 import sys
 
-from archive import children, episode_tree, model_versions, open_archive, subtree
+from archive import open_archive, placings, subtree
 
 db = open_archive(sys.argv[1])
 types = set(sys.argv[2].split(",")) if len(sys.argv) > 2 else None
-ver = model_versions(db)
 counts = collections.Counter()
-for eid, v in ver.items():
-    group = "batch 0" if v == "b0" else "learned"
-    ctx, par = episode_tree(db, eid)
-    kids = children(ctx)
-    for i, (_, task, success) in ctx.items():
-        if task != "PlacingAnObject":
-            continue
-        kind = par[i]["object-type"][0] if par[i]["object-type"] else "?"
-        if types and kind not in types:
-            continue
-        sources = [s for k in sorted(subtree(kids, i)) for s in par[k]["placement-source"]]
-        counts[(group, sources[0] if sources else "none", success)] += 1
+for group, (_, par, kids), i, success in placings(db, types):
+    sources = [s for k in sorted(subtree(kids, i)) for s in par[k]["placement-source"]]
+    counts[(group, sources[0] if sources else "none", success)] += 1
 print("group     first spot   placed/placings")
 for group in ("batch 0", "learned"):
     for source in sorted({s for g, s, _ in counts if g == group}):
