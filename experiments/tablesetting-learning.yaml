@@ -4,7 +4,7 @@
 # version from all earlier batches (residence priors, J48/REPTree expectation models, MMVG
 # base-pose costmaps, failure strategies, prototypical experience) and the next batch's
 # workers get it as AUTOEXP_MODELS. Half of every later batch re-runs batch-0 seeds and
-# variances (control episodes), so batches are compared on 50 matched tasks (~2 h 30 min alone
+# variances (control episodes), so batches are compared on 50 matched tasks (2 h – 2 h 30 min alone
 # on 2 cores here; the 6 x 50 file gives 25 in half the time):
 #   autoexp run experiments/tablesetting-learning.yaml
 #   autoexp status --archive runs/tablesetting-learning/archive.db
